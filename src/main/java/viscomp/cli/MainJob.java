@@ -1,0 +1,89 @@
+package viscomp.cli;
+
+import java.awt.image.BufferedImage;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+
+import javax.imageio.ImageIO;
+
+import viscomp.AtomicFiles;
+import viscomp.gl.GlLab;
+import viscomp.gl.GlThread;
+import viscomp.gl.GlUnavailableException;
+import viscomp.gl.Snapshots;
+import viscomp.texture.Labs;
+
+/**
+ * The main job (no command): the default ray-traced scene and a snapshot of every mode of every lab
+ * that this machine can make, into {@code out/}, then a table of what was written and how long it took.
+ */
+final class MainJob {
+    private final Path outDir;
+    private final PrintWriter out;
+    private final List<String[]> rows = new ArrayList<>();
+
+    MainJob(Path outDir, PrintWriter out) {
+        this.outDir = outDir;
+        this.out = out;
+    }
+
+    int run() {
+        boolean failed = false;
+        failed |= renderDefaultScene();
+        failed |= snapshotLabs();
+        printTable();
+        return failed ? Main.FAILED : Main.OK;
+    }
+
+    /** @return true if something failed */
+    private boolean renderDefaultScene() {
+        rows.add(new String[] {"(ray tracer)", "-", "not built yet"});
+        return false;
+    }
+
+    /** @return true if something failed */
+    private boolean snapshotLabs() {
+        String why = GlThread.whyUnavailable();
+        if (why != null) {
+            rows.add(new String[] {"(labs)", "-", "skipped: " + why});
+            return false;
+        }
+        boolean failed = false;
+        try (GlThread gl = GlThread.start()) {
+            for (GlLab lab : Labs.all()) {
+                for (int m = 0; m < lab.modes().size(); m++) {
+                    GlLab fresh = Labs.byName(lab.name());
+                    fresh.selectMode(m);
+                    Path file = outDir.resolve("labs").resolve(fresh.name() + "-" + fresh.mode().id() + ".png");
+                    long start = System.nanoTime();
+                    try {
+                        BufferedImage image = Snapshots.render(gl, fresh, m, 512, 512, 2, Duration.ofMinutes(2));
+                        AtomicFiles.write(file, o -> ImageIO.write(image, "png", o));
+                        rows.add(new String[] {file.toString(), millis(start), "ok"});
+                    } catch (RuntimeException e) {
+                        rows.add(new String[] {file.toString(), millis(start), "FAILED: " + e.getMessage()});
+                        failed = true;
+                    }
+                }
+            }
+        } catch (GlUnavailableException e) {
+            rows.add(new String[] {"(labs)", "-", "skipped: " + e.getMessage()});
+        }
+        return failed;
+    }
+
+    private static String millis(long start) {
+        return String.format("%.0f ms", (System.nanoTime() - start) / 1e6);
+    }
+
+    private void printTable() {
+        int w = "file".length();
+        for (String[] r : rows) w = Math.max(w, r[0].length());
+        out.printf("%-" + w + "s  %9s  %s%n", "file", "time", "status");
+        for (String[] r : rows) out.printf("%-" + w + "s  %9s  %s%n", r[0], r[1], r[2]);
+        out.flush();
+    }
+}

@@ -1,0 +1,60 @@
+package viscomp.cli;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.concurrent.Callable;
+
+import javax.imageio.ImageIO;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+import viscomp.AtomicFiles;
+import viscomp.gl.GlLab;
+import viscomp.gl.GlThread;
+import viscomp.gl.GlUnavailableException;
+import viscomp.gl.Snapshots;
+import viscomp.texture.Labs;
+
+@Command(name = "snapshot", description = "Render one frame of a lab offscreen and write it as PNG.")
+final class SnapshotCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "LAB", description = "the lab's name (see `labs`)")
+    String labName;
+
+    @Mixin
+    LabOptions options;
+
+    @Option(names = "--size", defaultValue = "512x512", description = "WIDTHxHEIGHT (default: ${DEFAULT-VALUE})")
+    String size;
+
+    @Option(names = "--frames", defaultValue = "1", description = "frames to draw before reading back (default: ${DEFAULT-VALUE})")
+    int frames;
+
+    @Option(names = "--out", required = true, description = "the PNG to write")
+    Path out;
+
+    @Override
+    public Integer call() throws Exception {
+        int[] wh = Sizes.parse(size);
+        GlLab lab = Labs.byName(labName);
+        options.applyTo(lab);
+        BufferedImage image;
+        try (GlThread gl = GlThread.start()) {
+            image = Snapshots.render(gl, lab, lab.modeIndex(), wh[0], wh[1], Math.max(1, frames), Duration.ofMinutes(2));
+        } catch (GlUnavailableException e) {
+            spec.commandLine().getErr().println("error: " + e.getMessage());
+            return Main.FAILED;
+        }
+        AtomicFiles.write(out, o -> ImageIO.write(image, "png", o));
+        spec.commandLine().getOut().println("wrote " + out + " (" + lab.name() + ", mode " + lab.mode().id() + ", " + wh[0] + "x" + wh[1] + ")");
+        return Main.OK;
+    }
+}

@@ -1,0 +1,138 @@
+package viscomp.gl;
+
+import com.jogamp.opengl.GL3;
+
+import java.io.File;
+import java.util.List;
+import java.util.stream.Collectors;
+
+import viscomp.BadInputException;
+
+/**
+ * A lab is its lifecycle (as in jogl-samples): the lab class supplies the steps, the harness supplies
+ * the window or the offscreen target. The same lab object runs in a NEWT window ({@link WindowRunner})
+ * and offscreen ({@link Snapshots}) without change.
+ *
+ * <p>The harness calls, in this order: {@link #initProgram}, {@link #initTextures}, {@link #initBuffers},
+ * {@link #initVertexArray}, {@link #initUniforms} (the order of the lecture's "Typical Code in Main
+ * Program": texture, texture coordinates into buffers, attributes, sampler uniform), then
+ * {@link #render} once per frame, then {@link #release}. With error checks on (always in tests and
+ * snapshots, with {@code --debug} in demos) {@code glGetError} is checked after every step.
+ */
+public abstract class GlLab {
+    private int modeIndex;
+    private boolean errorChecks = true;
+    protected final Counters counters = new Counters();
+
+    /** The command-line name: the class name without "Lab", in kebab-case. */
+    public abstract String name();
+
+    /** One line: the technique and the slide it comes from. */
+    public abstract String technique();
+
+    /** The lab's modes, in the order Space/Right steps through them. Never empty. */
+    public abstract List<? extends LabMode> modes();
+
+    /** Keys of the lab's own, beside the common ones. */
+    public List<LabKey> keys() {
+        return List.of();
+    }
+
+    // ---- the lifecycle a lab supplies -------------------------------------------------------------
+
+    /** Compile and link the shaders. */
+    protected abstract void initProgram(GL3 gl);
+
+    /** Create texture objects and set their parameters. */
+    protected void initTextures(GL3 gl) {}
+
+    /** Create buffers and fill them with vertex data. */
+    protected void initBuffers(GL3 gl) {}
+
+    /** Describe the vertex attributes (a vertex array object: core profile draws nothing without one). */
+    protected void initVertexArray(GL3 gl) {}
+
+    /** Set uniforms that do not change from frame to frame (e.g. the sampler's texture unit). */
+    protected void initUniforms(GL3 gl) {}
+
+    /** Draw one frame into {@code frame}'s target (already bound, viewport set). */
+    protected abstract void render(GL3 gl, Frame frame);
+
+    /** Delete every GL object this lab made. */
+    protected abstract void release(GL3 gl);
+
+    // ---- what the harness calls ---------------------------------------------------------------------
+
+    public final void init(GL3 gl) {
+        step(gl, "initProgram", () -> initProgram(gl));
+        step(gl, "initTextures", () -> initTextures(gl));
+        step(gl, "initBuffers", () -> initBuffers(gl));
+        step(gl, "initVertexArray", () -> initVertexArray(gl));
+        step(gl, "initUniforms", () -> initUniforms(gl));
+    }
+
+    public final void display(GL3 gl, Frame frame) {
+        frame.bindTarget(gl);
+        step(gl, "render (mode " + mode().id() + ")", () -> render(gl, frame));
+    }
+
+    public final void dispose(GL3 gl) {
+        step(gl, "release", () -> release(gl));
+    }
+
+    private void step(GL3 gl, String name, Runnable body) {
+        body.run();
+        if (errorChecks) GlCheck.check(gl, name() + " " + name);
+    }
+
+    /** Turns {@code glGetError} checks after each step on or off. */
+    public void setErrorChecks(boolean on) {
+        errorChecks = on;
+    }
+
+    // ---- modes --------------------------------------------------------------------------------------
+
+    public final LabMode mode() {
+        return modes().get(modeIndex);
+    }
+
+    public final int modeIndex() {
+        return modeIndex;
+    }
+
+    /** Selects a mode by index (wrapping around, so Left from the first goes to the last). */
+    public final void selectMode(int index) {
+        int n = modes().size();
+        modeIndex = Math.floorMod(index, n);
+    }
+
+    /** Selects a mode by its kebab-case name; an unknown name is bad input listing the valid ones. */
+    public final void selectMode(String id) {
+        List<? extends LabMode> all = modes();
+        for (int i = 0; i < all.size(); i++) {
+            if (all.get(i).id().equals(id)) {
+                selectMode(i);
+                return;
+            }
+        }
+        throw new BadInputException("unknown mode '" + id + "' for lab " + name() + "; expected one of: "
+                + all.stream().map(LabMode::id).collect(Collectors.joining(", ")));
+    }
+
+    /** Counters of work done (uploads, MIP generations, passes), for tests and the demo's H key. */
+    public final Counters counters() {
+        return counters;
+    }
+
+    // ---- the main image file, replaceable with --texture -------------------------------------------
+
+    /** Whether {@code --texture FILE} replaces this lab's main image. */
+    public boolean acceptsTextureFile() {
+        return false;
+    }
+
+    /** Replaces the lab's main image (before {@link #init}). */
+    public void setTextureFile(File file) {
+        throw new BadInputException("lab " + name() + " has no main texture to replace (--texture is not for it)");
+    }
+}

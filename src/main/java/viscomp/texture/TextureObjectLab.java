@@ -1,0 +1,202 @@
+package viscomp.texture;
+
+import static com.jogamp.opengl.GL.*;
+
+import com.jogamp.math.Matrix4f;
+import com.jogamp.opengl.GL3;
+
+import java.io.File;
+import java.nio.FloatBuffer;
+import java.util.List;
+
+import viscomp.gl.Counters;
+import viscomp.gl.Frame;
+import viscomp.gl.GlLab;
+import viscomp.gl.LabMode;
+import viscomp.gl.Shaders;
+
+/**
+ * The lecture's core-function path ("Using OpenGL Core functions to apply a texture"): Step 0 read the
+ * image into a ByteBuffer, Step 1 glGenTextures / glBindTexture / glTexImage2D, Step 2 glTexParameteri,
+ * Step 3 (glEnable(GL_TEXTURE_2D), which core profile no longer has), Step 4 draw.
+ */
+public final class TextureObjectLab extends GlLab {
+
+    public enum Mode implements LabMode {
+        LINEAR("GL_LINEAR for minification and magnification: texels blended"),
+        NEAREST("GL_NEAREST: each pixel takes the one texel its centre falls in");
+
+        private final String description;
+
+        Mode(String description) {
+            this.description = description;
+        }
+
+        @Override
+        public String id() {
+            return LabMode.kebab(name());
+        }
+
+        @Override
+        public String description() {
+            return description;
+        }
+    }
+
+    /** Which of the two row orders Step 0 delivers; the lab draws the image upright with either. */
+    public enum RowOrder { TOP_ROW_FIRST, BOTTOM_ROW_FIRST }
+
+    private File textureFile = TextureFiles.file("earth_day.jpg");
+    private RowOrder rowOrder = RowOrder.TOP_ROW_FIRST;
+    private final int[] texids = new int[1];
+    private final int[] buffers = new int[1];
+    private final int[] vertexArrays = new int[1];
+    private int program;
+    private int texWidth;
+    private int texHeight;
+    private boolean topRowFirst;
+    private Mode filterInTexture;
+
+    @Override
+    public String name() {
+        return "texture-object";
+    }
+
+    @Override
+    public String technique() {
+        return "OpenGL core functions: glGenTextures, glBindTexture, glTexImage2D, glTexParameteri";
+    }
+
+    @Override
+    public List<Mode> modes() {
+        return List.of(Mode.values());
+    }
+
+    @Override
+    public boolean acceptsTextureFile() {
+        return true;
+    }
+
+    @Override
+    public void setTextureFile(File file) {
+        textureFile = TextureFiles.requireReadable(file);
+    }
+
+    /** Chooses the row order Step 0 produces (ImageIO's top-first, or OpenGL's bottom-first). */
+    public void setRowOrder(RowOrder order) {
+        rowOrder = order;
+    }
+
+    @Override
+    protected void initProgram(GL3 gl) {
+        program = Shaders.loadProgram(gl, "texture-object", "quad");
+    }
+
+    @Override
+    protected void initTextures(GL3 gl) {
+        // Step 0: read in texture image
+        TextureImage image = rowOrder == RowOrder.TOP_ROW_FIRST
+                ? TextureImage.read(textureFile) : TextureImage.readBottomRowFirst(textureFile);
+        texWidth = image.width();
+        texHeight = image.height();
+        topRowFirst = image.topRowFirst();
+
+        // Step 1: create a texture object and specify a texture for that object
+        gl.glGenTextures(1, texids, 0);
+        gl.glBindTexture(GL_TEXTURE_2D, texids[0]);
+        // GL assumes each row starts on a 4-byte boundary; our rows are 3 * width bytes, packed.
+        gl.glPixelStorei(GL_UNPACK_ALIGNMENT, image.rowBytes() % 4 == 0 ? 4 : 1);
+        gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB,
+                texWidth, texHeight, 0, GL3.GL_BGR,
+                GL_UNSIGNED_BYTE, image.bgr());
+        gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4); // back to GL's default for whoever uploads next
+        counters.increment(Counters.TEXTURE_UPLOADS);
+
+        // Step 2: indicate how the texture is to be applied to each pixel
+        applyFilter(gl, (Mode) mode());
+        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+        // Step 3: enable texture mapping. glEnable(GL_TEXTURE_2D) is fixed-function state: in a core
+        // profile it is GL_INVALID_ENUM, and the sampler in the fragment shader does the job instead.
+    }
+
+    private void applyFilter(GL3 gl, Mode mode) {
+        int filter = mode == Mode.NEAREST ? GL_NEAREST : GL_LINEAR;
+        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+        filterInTexture = mode;
+    }
+
+    @Override
+    protected void initBuffers(GL3 gl) {
+        // Step 4: draw the scene, supplying both texture and geometric coordinates.
+        float a = texWidth / (float) texHeight;
+        float[] position = {-a, -1, 0, 1, a, -1, 0, 1, a, 1, 0, 1, -a, 1, 0, 1};
+        float[] colour = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+        // t = 0 is the first row uploaded: if that is the image's top row, the top corners get t = 0.
+        float tTop = topRowFirst ? 0 : 1;
+        float tBottom = 1 - tTop;
+        float[] texCoord = {0, tBottom, 1, tBottom, 1, tTop, 0, tTop};
+        int pBytes = position.length * Float.BYTES, cBytes = colour.length * Float.BYTES, tBytes = texCoord.length * Float.BYTES;
+        gl.glGenBuffers(1, buffers, 0);
+        gl.glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+        gl.glBufferData(GL_ARRAY_BUFFER, pBytes + cBytes + tBytes, null, GL_STATIC_DRAW);
+        gl.glBufferSubData(GL_ARRAY_BUFFER, 0, pBytes, FloatBuffer.wrap(position));
+        gl.glBufferSubData(GL_ARRAY_BUFFER, pBytes, cBytes, FloatBuffer.wrap(colour));
+        gl.glBufferSubData(GL_ARRAY_BUFFER, pBytes + cBytes, tBytes, FloatBuffer.wrap(texCoord));
+    }
+
+    @Override
+    protected void initVertexArray(GL3 gl) {
+        // Core profile: attribute state lives in a vertex array object, and nothing is drawn without one.
+        gl.glGenVertexArrays(1, vertexArrays, 0);
+        gl.glBindVertexArray(vertexArrays[0]);
+        gl.glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+        int vPosition = gl.glGetAttribLocation(program, "vPosition");
+        gl.glEnableVertexAttribArray(vPosition);
+        gl.glVertexAttribPointer(vPosition, 4, GL_FLOAT, false, 0, 0);
+        int vColour = gl.glGetAttribLocation(program, "vColour");
+        gl.glEnableVertexAttribArray(vColour);
+        gl.glVertexAttribPointer(vColour, 3, GL_FLOAT, false, 0, 16L * Float.BYTES);
+        int vTexCoord = gl.glGetAttribLocation(program, "vTexCoord");
+        gl.glEnableVertexAttribArray(vTexCoord);
+        gl.glVertexAttribPointer(vTexCoord, 2, GL_FLOAT, false, 0, 28L * Float.BYTES);
+    }
+
+    @Override
+    protected void initUniforms(GL3 gl) {
+        gl.glUseProgram(program);
+        // send texture sampler to fragment shader: "tex" reads texture unit 0
+        gl.glUniform1i(gl.glGetUniformLocation(program, "tex"), 0);
+    }
+
+    @Override
+    protected void render(GL3 gl, Frame frame) {
+        gl.glClearColor(0.1f, 0.1f, 0.12f, 1);
+        gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        gl.glUseProgram(program);
+        gl.glActiveTexture(GL_TEXTURE0);
+        gl.glBindTexture(GL_TEXTURE_2D, texids[0]);
+        if (mode() != filterInTexture) applyFilter(gl, (Mode) mode()); // parameters change only with the mode
+
+        float a = texWidth / (float) texHeight;
+        float va = frame.aspect();
+        Matrix4f projection = va >= a ? new Matrix4f().setToOrtho(-va, va, -1, 1, -1, 1)
+                : new Matrix4f().setToOrtho(-a, a, -a / va, a / va, -1, 1);
+        float[] m = new float[16];
+        gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "ModelView"), 1, false, new Matrix4f().get(m), 0);
+        gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "Projection"), 1, false, projection.get(m), 0);
+        gl.glBindVertexArray(vertexArrays[0]);
+        gl.glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+        counters.increment(Counters.DRAW_CALLS);
+    }
+
+    @Override
+    protected void release(GL3 gl) {
+        gl.glDeleteTextures(1, texids, 0);
+        gl.glDeleteBuffers(1, buffers, 0);
+        gl.glDeleteVertexArrays(1, vertexArrays, 0);
+        gl.glDeleteProgram(program);
+    }
+}

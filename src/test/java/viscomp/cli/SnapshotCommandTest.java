@@ -1,0 +1,54 @@
+package viscomp.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import javax.imageio.ImageIO;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.junit.jupiter.api.io.TempDir;
+
+import viscomp.gl.GlExtension;
+import viscomp.gl.Shaders;
+
+/** The snapshot command end to end (it makes its own GL context, as the jar does). */
+@ExtendWith(GlExtension.class)
+class SnapshotCommandTest {
+    @TempDir
+    Path dir;
+
+    @AfterEach
+    void noOverride() {
+        Shaders.setOverrideDir(null);
+    }
+
+    @Test
+    void snapshotWritesAPngOfTheRequestedSize() throws Exception {
+        Path png = dir.resolve("q.png");
+        CommandLineTest.Result r = CommandLineTest.run("snapshot", "textured-quad", "--size", "200x100", "--out", png.toString());
+        assertEquals(0, r.code(), r.err());
+        BufferedImage image = ImageIO.read(png.toFile());
+        assertEquals(200, image.getWidth());
+        assertEquals(100, image.getHeight());
+    }
+
+    @Test
+    void aShaderThatDoesNotCompileIsBadInputNamingTheFileAndLeavesNoOutput() throws Exception {
+        Path shaders = dir.resolve("shaders");
+        Files.createDirectories(shaders.resolve("textured-quad"));
+        Files.writeString(shaders.resolve("textured-quad/quad.frag"),
+                "#version 330 core\nout vec4 fColor;\nvoid main()\n{\n    fColor = nonsense;\n}\n");
+        Path png = dir.resolve("q.png");
+        CommandLineTest.Result r = CommandLineTest.run("snapshot", "textured-quad", "--shaders", shaders.toString(), "--out", png.toString());
+        assertEquals(2, r.code(), r.err());
+        assertTrue(r.err().contains("shaders/textured-quad/quad.frag:5"), "file and line: " + r.err());
+        assertFalse(Files.exists(png));
+    }
+}

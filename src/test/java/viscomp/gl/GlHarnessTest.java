@@ -1,0 +1,105 @@
+package viscomp.gl;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.jogamp.opengl.GL3;
+
+import java.time.Duration;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.ExtendWith;
+
+import viscomp.texture.Labs;
+
+@ExtendWith(GlExtension.class)
+class GlHarnessTest {
+
+    @Test
+    void aShaderThatDoesNotCompileNamesItsFileAndLine(GlThread gl) {
+        String source = "#version 330 core\nout vec4 fColor;\nvoid main() {\n  fColor = vec4(1.0) * undefinedThing;\n}\n";
+        ShaderException e = assertThrows(ShaderException.class, () -> gl.call(g ->
+                Shaders.compile(g, GL3.GL_FRAGMENT_SHADER, "shaders/broken/broken.frag", source)));
+        assertEquals("shaders/broken/broken.frag", e.source());
+        assertEquals(4, e.line(), "the line of undefinedThing; message was: " + e.getMessage());
+        assertTrue(e.getMessage().contains("undefinedThing"), "the driver's log is in the message: " + e.getMessage());
+    }
+
+    @Test
+    void aProgramThatDoesNotLinkSaysSo(GlThread gl) {
+        String vert = "#version 330 core\nout vec3 missing;\nvoid main() { gl_Position = vec4(0); missing = vec3(0); }\n";
+        String frag = "#version 330 core\nout vec4 fColor;\nvoid notMain() { fColor = vec4(1); }\n"; // no main()
+        ShaderException e = assertThrows(ShaderException.class, () -> gl.call(g -> Shaders.link(g, "a.vert + a.frag",
+                Shaders.compile(g, GL3.GL_VERTEX_SHADER, "a.vert", vert),
+                Shaders.compile(g, GL3.GL_FRAGMENT_SHADER, "a.frag", frag))));
+        assertTrue(e.getMessage().contains("does not link"), e.getMessage());
+    }
+
+    @Test
+    void glErrorsAfterALabStepAreReportedWithTheStep(GlThread gl) {
+        GlError e = assertThrows(GlError.class, () -> gl.call(g -> {
+            g.glEnable(0x0DE1); // GL_TEXTURE_2D: not a capability in a core profile
+            GlCheck.check(g, "step under test");
+            return null;
+        }));
+        assertTrue(e.getMessage().contains("GL_INVALID_ENUM") && e.getMessage().contains("step under test"), e.getMessage());
+    }
+
+    @Test
+    void initAndDisposeFiftyTimesLeavesNoGlObjectsBehind(GlThread gl) {
+        for (GlLab prototype : Labs.all()) {
+            String name = prototype.name();
+            int[] counts = gl.call(g -> {
+                RenderTarget target = RenderTarget.create(g, 32, 32);
+                // One cycle first: JOGL and the driver may keep one-time state (counted once, not per cycle).
+                GlLab first = Labs.byName(name);
+                first.init(g);
+                first.dispose(g);
+                LiveObjects.Count start = LiveObjects.count(g);
+                int before = start.total();
+                for (int i = 0; i < 50; i++) {
+                    GlLab lab = Labs.byName(name);
+                    lab.selectMode(i % lab.modes().size());
+                    lab.init(g);
+                    lab.display(g, new Frame(32, 32, target.framebuffer(), 0, 0));
+                    lab.dispose(g);
+                }
+                LiveObjects.Count end = LiveObjects.count(g);
+                int after = end.total();
+                if (after != before) System.err.println(name + ": " + start + " -> " + end);
+                target.delete(g);
+                return new int[] {before, after};
+            }, Duration.ofMinutes(3));
+            assertEquals(counts[0], counts[1], name + ": live GL objects before and after 50 init/dispose cycles");
+        }
+    }
+
+    @Test
+    void liveObjectCountSeesAnUndeletedTexture(GlThread gl) {
+        // The leak test above would prove nothing if the count could not see a leak.
+        int[] counts = gl.call(g -> {
+            int before = LiveObjects.count(g).textures();
+            int[] id = new int[1];
+            g.glGenTextures(1, id, 0);
+            g.glBindTexture(GL3.GL_TEXTURE_2D, id[0]);
+            int during = LiveObjects.count(g).textures();
+            g.glDeleteTextures(1, id, 0);
+            return new int[] {before, during};
+        });
+        assertEquals(counts[0] + 1, counts[1]);
+    }
+
+    @Test
+    void everyLabHasModesWithKebabCaseNames() {
+        for (GlLab lab : Labs.all()) {
+            List<? extends LabMode> modes = lab.modes();
+            assertTrue(!modes.isEmpty(), lab.name() + " has modes");
+            assertTrue(lab.name().matches("[a-z0-9]+(-[a-z0-9]+)*"), lab.name());
+            for (LabMode m : modes) assertTrue(m.id().matches("[a-z0-9]+(-[a-z0-9]+)*"), lab.name() + " mode " + m.id());
+            String simple = lab.getClass().getSimpleName().replaceAll("Lab$", "");
+            assertEquals(LabMode.kebab(simple.replaceAll("([a-z])([A-Z])", "$1_$2")), lab.name(), "name from the class name");
+        }
+    }
+}

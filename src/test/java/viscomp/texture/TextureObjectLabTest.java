@@ -1,0 +1,76 @@
+package viscomp.texture;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static viscomp.testing.Images.assertSimilar;
+
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.junit.jupiter.api.io.TempDir;
+
+import viscomp.gl.GlExtension;
+import viscomp.gl.GlThread;
+import viscomp.gl.Snapshots;
+import viscomp.testing.Images;
+
+@ExtendWith(GlExtension.class)
+class TextureObjectLabTest {
+    @TempDir
+    Path dir;
+
+    private BufferedImage snapshot(GlThread gl, File file, TextureObjectLab.RowOrder order, int mode, int w, int h) {
+        TextureObjectLab lab = new TextureObjectLab();
+        lab.setTextureFile(file);
+        lab.setRowOrder(order);
+        return Snapshots.render(gl, lab, mode, w, h);
+    }
+
+    @Test
+    void rowsWhoseLengthIsNotAMultipleOfFourAreNotSheared(GlThread gl) {
+        // 101 texels a row = 303 bytes: with GL's default GL_UNPACK_ALIGNMENT of 4 each row would start
+        // one byte late, shearing the image and shifting the colours.
+        BufferedImage grid = TextureGenerator.uvGrid(101, 50, 4, 2, true);
+        File png = Images.write(grid, dir.resolve("odd.png"), "png");
+        BufferedImage image = snapshot(gl, png, TextureObjectLab.RowOrder.TOP_ROW_FIRST, 0, 101, 50);
+        assertSimilar(grid, image, 1, 0, "texture-object-odd-width");
+    }
+
+    @Test
+    void bothRowOrdersOfStepZeroAreDrawnUpright(GlThread gl) {
+        BufferedImage grid = TextureGenerator.uvGrid(96, 64, 3, 2, true);
+        File png = Images.write(grid, dir.resolve("grid.png"), "png");
+        for (TextureObjectLab.RowOrder order : TextureObjectLab.RowOrder.values()) {
+            BufferedImage image = snapshot(gl, png, order, 0, 96, 64);
+            assertSimilar(grid, image, 1, 0, "texture-object-" + order);
+        }
+    }
+
+    @Test
+    void greyAndIndexedImagesUploadAsTheirColours(GlThread gl) {
+        BufferedImage grey = new BufferedImage(30, 20, BufferedImage.TYPE_BYTE_GRAY);
+        for (int y = 0; y < 20; y++) for (int x = 0; x < 30; x++) grey.getRaster().setSample(x, y, 0, x * 8);
+        File png = Images.write(grey, dir.resolve("grey.png"), "png");
+        BufferedImage image = snapshot(gl, png, TextureObjectLab.RowOrder.TOP_ROW_FIRST, 0, 30, 20);
+        for (int x = 0; x < 30; x++) {
+            Images.assertPixel(image, x, 10, (x * 8) * 0x010101, 1, "grey ramp column " + x);
+        }
+    }
+
+    @Test
+    void nearestShowsWholeTexelsWhereLinearBlendsThem(GlThread gl) {
+        // A 2x2 checkerboard magnified 32 times: NEAREST gives two colours only, LINEAR a ramp between them.
+        File png = Images.write(TextureGenerator.checkerboard(2, 2, 2, 0xffffff, 0x000000), dir.resolve("c.png"), "png");
+        BufferedImage nearest = snapshot(gl, png, TextureObjectLab.RowOrder.TOP_ROW_FIRST, 1, 64, 64);
+        BufferedImage linear = snapshot(gl, png, TextureObjectLab.RowOrder.TOP_ROW_FIRST, 0, 64, 64);
+        for (int x = 0; x < 64; x++) {
+            int v = nearest.getRGB(x, 10) & 0xff;
+            assertEquals(x < 32 ? 255 : 0, v, "NEAREST at column " + x + " of the top row");
+        }
+        assertNotEquals(255, linear.getRGB(28, 10) & 0xff, "LINEAR blends near the texel edge");
+        assertNotEquals(0, linear.getRGB(36, 10) & 0xff, "LINEAR blends near the texel edge");
+    }
+}
