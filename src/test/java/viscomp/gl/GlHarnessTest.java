@@ -6,13 +6,18 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.jogamp.opengl.GL3;
 
+import java.io.File;
+import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
+import org.junit.jupiter.api.io.TempDir;
 
+import viscomp.testing.Images;
 import viscomp.texture.Labs;
+import viscomp.texture.TextureGenerator;
 
 @ExtendWith(GlExtension.class)
 class GlHarnessTest {
@@ -48,19 +53,21 @@ class GlHarnessTest {
     }
 
     @Test
-    void initAndDisposeFiftyTimesLeavesNoGlObjectsBehind(GlThread gl) {
+    void initAndDisposeFiftyTimesLeavesNoGlObjectsBehind(GlThread gl, @TempDir Path dir) {
+        // A small image where the lab takes one, so 50 cycles measure GL objects, not JPEG decoding.
+        File small = Images.write(TextureGenerator.uvGrid(64, 32, 4, 2, false), dir.resolve("small.png"), "png");
         for (GlLab prototype : Labs.all()) {
             String name = prototype.name();
             int[] counts = gl.call(g -> {
                 RenderTarget target = RenderTarget.create(g, 32, 32);
                 // One cycle first: JOGL and the driver may keep one-time state (counted once, not per cycle).
-                GlLab first = Labs.byName(name);
+                GlLab first = withSmallTexture(Labs.byName(name), small);
                 first.init(g);
                 first.dispose(g);
                 LiveObjects.Count start = LiveObjects.count(g);
                 int before = start.total();
                 for (int i = 0; i < 50; i++) {
-                    GlLab lab = Labs.byName(name);
+                    GlLab lab = withSmallTexture(Labs.byName(name), small);
                     lab.selectMode(i % lab.modes().size());
                     lab.init(g);
                     lab.display(g, new Frame(32, 32, target.framebuffer(), 0, 0));
@@ -74,6 +81,11 @@ class GlHarnessTest {
             }, Duration.ofMinutes(3));
             assertEquals(counts[0], counts[1], name + ": live GL objects before and after 50 init/dispose cycles");
         }
+    }
+
+    private static GlLab withSmallTexture(GlLab lab, File small) {
+        if (lab.acceptsTextureFile()) lab.setTextureFile(small);
+        return lab;
     }
 
     @Test
