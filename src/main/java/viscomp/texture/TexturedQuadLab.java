@@ -216,7 +216,8 @@ public final class TexturedQuadLab extends GlLab {
     private Matrix4f modelView(Mode mode, Frame frame) {
         if (mode != Mode.SPINNING) return new Matrix4f(); // identity: the quad lies in the view plane
         float angle = (float) Math.toRadians(35 + 40 * frame.timeSeconds());
-        float distance = 3.0f * Math.max(1, aspect / frame.aspect()) * Math.max(1, aspect);
+        // Far enough back that the whole quad fits the 45-degree view with a 15% margin.
+        float distance = 1.15f * Math.max(1, aspect / frame.aspect()) / (float) Math.tan(Math.toRadians(22.5));
         return new Matrix4f().setToTranslation(0, 0, -distance).rotate(angle, 0, 1, 0, new Matrix4f());
     }
 
