@@ -14,6 +14,11 @@ import viscomp.gl.GlLab;
 import viscomp.gl.GlThread;
 import viscomp.gl.GlUnavailableException;
 import viscomp.gl.Snapshots;
+import viscomp.raytrace.io.DefaultScene;
+import viscomp.raytrace.render.RenderOptions;
+import viscomp.raytrace.render.RenderResult;
+import viscomp.raytrace.render.Renderer;
+import viscomp.raytrace.scene.Scene;
 import viscomp.texture.Labs;
 
 /**
@@ -38,10 +43,26 @@ final class MainJob {
         return failed ? Main.FAILED : Main.OK;
     }
 
-    /** @return true if something failed */
+    /** The embedded default scene (scenes/whitted.yaml), ray traced into out/whitted.png. @return true if something failed */
     private boolean renderDefaultScene() {
-        rows.add(new String[] {"(ray tracer)", "-", "not built yet"});
-        return false;
+        Path file = outDir.resolve("whitted.png");
+        long start = System.nanoTime();
+        try {
+            Scene scene = DefaultScene.read();
+            RenderResult result = Renderer.render(scene, RenderOptions.defaults(), null);
+            BufferedImage image = result.image();
+            AtomicFiles.write(file, o -> ImageIO.write(image, "png", o));
+            rows.add(new String[] {file.toString(), millis(start), String.format("ok (%d rays, %s)",
+                    result.stats().totalRays(), result.stats().accelerator())});
+            return false;
+        } catch (UnsupportedOperationException e) {
+            // The student skeleton: a ray tracer step not written yet is a to-do, not a failure of the job.
+            rows.add(new String[] {file.toString(), millis(start), "not done yet: " + e.getMessage()});
+            return false;
+        } catch (RuntimeException e) {
+            rows.add(new String[] {file.toString(), millis(start), "FAILED: " + e.getMessage()});
+            return true;
+        }
     }
 
     /** @return true if something failed */

@@ -1,0 +1,117 @@
+package viscomp.raytrace.io;
+
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+import viscomp.BadInputException;
+
+/**
+ * Wavefront OBJ: {@code v}, {@code vt}, {@code vn} and {@code f} with corners {@code v}, {@code v/vt},
+ * {@code v//vn} or {@code v/vt/vn} (1-based, negative counts back from the last). Polygon faces are
+ * triangulated as a fan from their first corner (right for convex faces, which is what OBJ exporters write).
+ * {@code usemtl} starts a new part. Texture coordinates and normals are kept only if every face corner has them.
+ */
+final class ObjReader {
+    private ObjReader() {}
+
+    private static final Set<String> IGNORED = Set.of("o", "g", "s", "mtllib", "l", "p", "vp");
+
+    static MeshData read(String file, byte[] bytes) {
+        String[] lines = new String(bytes, StandardCharsets.UTF_8).split("\r?\n", -1);
+        List<double[]> v = new ArrayList<>(), vt = new ArrayList<>(), vn = new ArrayList<>();
+        // Each distinct (v, vt, vn) corner becomes one vertex of the mesh.
+        Map<Long, Integer> vertexOf = new HashMap<>();
+        List<int[]> corners = new ArrayList<>();     // (v, vt, vn) per mesh vertex, 0-based, -1 when absent
+        List<String> partNames = new ArrayList<>();
+        List<List<Integer>> partTriangles = new ArrayList<>();
+        String material = null;
+        boolean allHaveUv = true, allHaveNormal = true;
+        for (int li = 0; li < lines.length; li++) {
+            int line = li + 1;
+            String[] t = MeshReaders.tokens(lines[li]);
+            if (t.length == 0) continue;
+            switch (t[0]) {
+                case "v" -> {
+                    if (t.length < 4) throw new BadInputException(file, line, "a vertex needs x y z");
+                    v.add(new double[] {MeshReaders.number(t[1], file, line, "vertex x"), MeshReaders.number(t[2], file, line, "vertex y"),
+                            MeshReaders.number(t[3], file, line, "vertex z")});
+                }
+                case "vt" -> {
+                    if (t.length < 2) throw new BadInputException(file, line, "a texture coordinate needs u (and v)");
+                    vt.add(new double[] {MeshReaders.number(t[1], file, line, "texture u"), t.length > 2 ? MeshReaders.number(t[2], file, line, "texture v") : 0});
+                }
+                case "vn" -> {
+                    if (t.length < 4) throw new BadInputException(file, line, "a normal needs x y z");
+                    vn.add(new double[] {MeshReaders.number(t[1], file, line, "normal x"), MeshReaders.number(t[2], file, line, "normal y"),
+                            MeshReaders.number(t[3], file, line, "normal z")});
+                }
+                case "usemtl" -> material = t.length > 1 ? t[1] : null;
+                case "f" -> {
+                    if (t.length < 4) throw new BadInputException(file, line, "a face needs at least 3 corners, found " + (t.length - 1));
+                    int[] face = new int[t.length - 1];
+                    for (int c = 1; c < t.length; c++) {
+                        String[] parts = t[c].split("/", -1);
+                        int iv = index(parts[0], v.size(), file, line, "vertex");
+                        int it = parts.length > 1 && !parts[1].isEmpty() ? index(parts[1], vt.size(), file, line, "texture coordinate") : -1;
+                        int in = parts.length > 2 && !parts[2].isEmpty() ? index(parts[2], vn.size(), file, line, "normal") : -1;
+                        allHaveUv &= it >= 0;
+                        allHaveNormal &= in >= 0;
+                        long key = ((long) iv << 42) ^ ((long) (it + 1) << 21) ^ (in + 1);
+                        Integer id = vertexOf.get(key);
+                        if (id == null) {
+                            id = corners.size();
+                            vertexOf.put(key, id);
+                            corners.add(new int[] {iv, it, in});
+                        }
+                        face[c - 1] = id;
+                    }
+                    int part = partNames.indexOf(material);
+                    if (part < 0) {
+                        partNames.add(material);
+                        partTriangles.add(new ArrayList<>());
+                        part = partNames.size() - 1;
+                    }
+                    List<Integer> tris = partTriangles.get(part);
+                    for (int k = 1; k + 1 < face.length; k++) {
+                        tris.add(face[0]);
+                        tris.add(face[k]);
+                        tris.add(face[k + 1]);
+                    }
+                }
+                default -> {
+                    if (!IGNORED.contains(t[0])) throw new BadInputException(file, line, "unknown OBJ statement '" + t[0] + "'; expected v, vt, vn, f, usemtl, o, g, s or mtllib");
+                }
+            }
+        }
+        int n = corners.size();
+        double[] positions = new double[3 * n];
+        double[] uvs = allHaveUv && n > 0 ? new double[2 * n] : null;
+        double[] normals = allHaveNormal && n > 0 ? new double[3 * n] : null;
+        for (int i = 0; i < n; i++) {
+            int[] c = corners.get(i);
+            System.arraycopy(v.get(c[0]), 0, positions, 3 * i, 3);
+            if (uvs != null) System.arraycopy(vt.get(c[1]), 0, uvs, 2 * i, 2);
+            if (normals != null) System.arraycopy(vn.get(c[2]), 0, normals, 3 * i, 3);
+        }
+        List<MeshData.Part> parts = new ArrayList<>();
+        for (int p = 0; p < partNames.size(); p++) {
+            parts.add(new MeshData.Part(partNames.get(p), partTriangles.get(p).stream().mapToInt(Integer::intValue).toArray()));
+        }
+        if (parts.isEmpty()) throw new BadInputException(file, lines.length, "the OBJ file has no faces");
+        return new MeshData(file, positions, normals, uvs, parts);
+    }
+
+    /** An OBJ index (1-based, or negative from the end) to 0-based, checked against the count read so far. */
+    private static int index(String token, int count, String file, int line, String what) {
+        int i = MeshReaders.integer(token, file, line, what + " index");
+        int zeroBased = i > 0 ? i - 1 : count + i;
+        if (i == 0 || zeroBased < 0 || zeroBased >= count) {
+            throw new BadInputException(file, line, what + " index " + i + " is out of range: " + count + " defined so far");
+        }
+        return zeroBased;
+    }
+}

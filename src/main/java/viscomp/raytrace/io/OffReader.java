@@ -1,0 +1,79 @@
+package viscomp.raytrace.io;
+
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+
+import viscomp.BadInputException;
+
+/**
+ * OFF (Object File Format): a line {@code OFF}, then {@code V F E}, then V lines {@code x y z}, then F lines
+ * {@code n i0 ... i(n-1)} (0-based; anything after the indices, such as a colour, is ignored). Comments start
+ * with {@code #}. Polygons are triangulated as fans.
+ */
+final class OffReader {
+    private OffReader() {}
+
+    static MeshData read(String file, byte[] bytes) {
+        String[] lines = new String(bytes, StandardCharsets.UTF_8).split("\r?\n", -1);
+        int li = 0;
+        // The header keyword, optionally followed by the counts on the same line.
+        String[] t = null;
+        while (li < lines.length && (t = MeshReaders.tokens(lines[li])).length == 0) li++;
+        if (t == null || t.length == 0 || !t[0].endsWith("OFF")) throw new BadInputException(file, li + 1, "expected the OFF header line 'OFF'");
+        if (!t[0].equals("OFF")) throw new BadInputException(file, li + 1, "only plain OFF is read, not " + t[0]);
+        String[] counts;
+        int countsLine;
+        if (t.length >= 3) {
+            counts = java.util.Arrays.copyOfRange(t, 1, t.length);
+            countsLine = li + 1;
+            li++;
+        } else {
+            li++;
+            while (li < lines.length && MeshReaders.tokens(lines[li]).length == 0) li++;
+            if (li >= lines.length) throw new BadInputException(file, li, "expected the counts 'V F E' after OFF");
+            counts = MeshReaders.tokens(lines[li]);
+            countsLine = li + 1;
+            li++;
+        }
+        if (counts.length < 2) throw new BadInputException(file, countsLine, "expected the counts 'V F E'");
+        int vertices = MeshReaders.integer(counts[0], file, countsLine, "vertex count");
+        int faces = MeshReaders.integer(counts[1], file, countsLine, "face count");
+        if (vertices < 0 || faces < 0) throw new BadInputException(file, countsLine, "counts must not be negative");
+        double[] positions = new double[3 * vertices];
+        int v = 0;
+        while (v < vertices) {
+            if (li >= lines.length) throw new BadInputException(file, li, "the file ends after " + v + " of " + vertices + " vertices");
+            String[] p = MeshReaders.tokens(lines[li]);
+            li++;
+            if (p.length == 0) continue;
+            if (p.length < 3) throw new BadInputException(file, li, "a vertex needs x y z");
+            for (int k = 0; k < 3; k++) positions[3 * v + k] = MeshReaders.number(p[k], file, li, "vertex " + v + " " + "xyz".charAt(k));
+            v++;
+        }
+        List<Integer> tris = new ArrayList<>();
+        int f = 0;
+        while (f < faces) {
+            if (li >= lines.length) throw new BadInputException(file, li, "the file ends after " + f + " of " + faces + " faces");
+            String[] p = MeshReaders.tokens(lines[li]);
+            li++;
+            if (p.length == 0) continue;
+            int n = MeshReaders.integer(p[0], file, li, "corner count");
+            if (n < 3) throw new BadInputException(file, li, "a face needs at least 3 corners, found " + n);
+            if (p.length < n + 1) throw new BadInputException(file, li, "the face lists " + (p.length - 1) + " indices, expected " + n);
+            int[] face = new int[n];
+            for (int k = 0; k < n; k++) {
+                face[k] = MeshReaders.integer(p[k + 1], file, li, "vertex index");
+                if (face[k] < 0 || face[k] >= vertices) throw new BadInputException(file, li, "vertex index " + face[k] + " is out of range 0.." + (vertices - 1));
+            }
+            for (int k = 1; k + 1 < n; k++) {
+                tris.add(face[0]);
+                tris.add(face[k]);
+                tris.add(face[k + 1]);
+            }
+            f++;
+        }
+        return new MeshData(file, positions, null, null,
+                List.of(new MeshData.Part(null, tris.stream().mapToInt(Integer::intValue).toArray())));
+    }
+}

@@ -1,0 +1,29 @@
+package viscomp.raytrace.render;
+
+import viscomp.raytrace.accel.RayCounters;
+import viscomp.raytrace.geometry.Hit;
+import viscomp.raytrace.geometry.SurfacePoint;
+import viscomp.raytrace.light.LightSample;
+import viscomp.raytrace.math.RandomStream;
+
+/**
+ * What one rendering thread owns: its counters, its random stream (reseeded per pixel), and the records reused
+ * on every ray (a hit record and a surface per recursion level), so the hot path allocates no hit records.
+ */
+public final class TraceContext {
+    public final RayCounters counters = new RayCounters();
+    public final RandomStream random = new RandomStream(0);
+    final Hit[] hits;
+    final SurfacePoint[] surfaces;
+    final Hit shadowScratch = new Hit();
+    final LightSample lightSample = new LightSample();
+
+    public TraceContext(int maxDepth) {
+        hits = new Hit[maxDepth + 1];
+        surfaces = new SurfacePoint[maxDepth + 1];
+        for (int i = 0; i <= maxDepth; i++) {
+            hits[i] = new Hit();
+            surfaces[i] = new SurfacePoint();
+        }
+    }
+}

@@ -1,0 +1,24 @@
+package viscomp.raytrace.scene;
+
+import java.util.List;
+
+import viscomp.raytrace.geometry.Shape;
+import viscomp.raytrace.light.Light;
+
+/**
+ * Everything the ray tracer renders: the camera, the objects (shape and material), the lights, the fog and
+ * the render settings. Immutable once read.
+ *
+ * @param droppedTriangles degenerate triangles the meshes dropped while the scene was read (reported in the stats)
+ */
+public record Scene(String name, CameraSpec camera, RenderSettings settings, List<SceneObject> objects,
+                    List<Light> lights, Fog fog, long droppedTriangles) {
+    public Scene {
+        objects = List.copyOf(objects);
+        lights = List.copyOf(lights);
+    }
+
+    public List<Shape> shapes() { return objects.stream().map(SceneObject::shape).toList(); }
+
+    public Scene withSettings(RenderSettings s) { return new Scene(name, camera, s, objects, lights, fog, droppedTriangles); }
+}

@@ -1,0 +1,65 @@
+package viscomp.raytrace.geometry;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+
+import viscomp.grading.Graded;
+import viscomp.raytrace.math.Ray;
+import viscomp.raytrace.math.Transform;
+import viscomp.raytrace.math.Vec3;
+
+class TransformedShapeTest {
+    /** The unit sphere scaled to the ellipsoid x^2/9 + y^2 + z^2/4 = 1 and moved to (1, 0, -10). */
+    private static final Transform M = Transform.translate(1, 0, -10).times(Transform.scale(3, 1, 2));
+    private static final TransformedShape ELLIPSOID = new TransformedShape(new Sphere(Vec3.ZERO, 1, SphereIntersector.GEOMETRIC), M);
+
+    @Test
+    @Graded(lab = "raytrace-transform", points = 2, hint = "Step 1: origin by M^-1 as a point, direction by M^-1 as a vector (no translation)")
+    void aRayIsTakenIntoObjectSpaceAndHitsTheEllipsoidAtTheWorldDistance() {
+        Ray world = new Ray(new Vec3(1, 0, 0), new Vec3(0, 0, -1));
+        Ray object = ELLIPSOID.toObjectSpace(world);
+        assertEquals(new Vec3(0, 0, 5), object.origin(), "the world point (1,0,0) in object space is M^-1 (1,0,0) = (0, 0, 5)");
+        assertEquals(new Vec3(0, 0, -0.5), object.direction(), "the direction (0,0,-1) in object space is (0, 0, -1/2): scaled, not translated");
+        Hit hit = new Hit();
+        assertTrue(ELLIPSOID.intersect(0, world, 0, hit), "the ray along -z from (1,0,0) hits the ellipsoid");
+        assertEquals(8, hit.t, 1e-12, "the ellipsoid's front (z semi-axis 2, centre z = -10) is 8 away");
+        Ray side = new Ray(new Vec3(-5, 0, -10), new Vec3(1, 0, 0));
+        assertTrue(ELLIPSOID.intersect(0, side, 0, hit.reset(Double.POSITIVE_INFINITY)));
+        assertEquals(3, hit.t, 1e-12, "along x the semi-axis is 3: from x = -5 the surface at x = -2 is 3 away");
+        assertFalse(ELLIPSOID.intersect(0, new Ray(new Vec3(1, 1.01, 0), new Vec3(0, 0, -1)), 0, hit.reset(Double.POSITIVE_INFINITY)),
+                "y semi-axis is 1: a ray at y = 1.01 misses");
+    }
+
+    @Test
+    @Graded(lab = "raytrace-transform", points = 2, hint = "Step 2: normals go back by the inverse transpose (M^-1)^T, then normalise")
+    void theEllipsoidsNormalIsTheInverseTransposeOfTheSpheres() {
+        // A point on the ellipsoid: object point (cos a, sin a, 0) maps to (1 + 3 cos a, sin a, -10).
+        double a = Math.toRadians(40);
+        Vec3 objectNormal = new Vec3(Math.cos(a), Math.sin(a), 0);
+        Vec3 n = ELLIPSOID.normalToWorld(objectNormal);
+        // The gradient of x^2/9 + y^2 + z^2/4 at (3 cos a, sin a, 0) is (2 cos a / 3, 2 sin a, 0).
+        Vec3 expected = new Vec3(Math.cos(a) / 3, Math.sin(a), 0).normalized();
+        assertEquals(0, n.minus(expected).length(), 1e-12, "the world normal at 40 degrees round the ellipse should be " + expected + " but was " + n);
+        assertEquals(1, n.length(), 1e-12, "normals come back unit length");
+        // Transforming the normal like a vector (by M) would give (3 cos a, sin a, 0) normalised: wrong.
+        Ray ray = new Ray(new Vec3(1 + 3 * Math.cos(a) + 5, Math.sin(a), -10), new Vec3(-1, 0, 0));
+        Hit hit = new Hit();
+        assertTrue(ELLIPSOID.intersect(0, ray, 0, hit));
+        SurfacePoint sp = new SurfacePoint();
+        ELLIPSOID.surface(ray, hit, sp);
+        assertEquals(0, sp.normal.minus(expected).length(), 1e-9, "the surface normal at the hit");
+    }
+
+    @Test
+    void nestedTransformsApplyTheInnerOneFirst() {
+        // Scale by 2, then rotate 90 degrees about z, then translate: (1, 0, 0) -> (2, 0, 0) -> (0, 2, 0) -> (5, 2, 0).
+        Transform m = Transform.translate(5, 0, 0).times(Transform.rotate(Vec3.Z, 90)).times(Transform.scale(2, 2, 2));
+        Vec3 p = m.point(new Vec3(1, 0, 0));
+        assertEquals(0, p.minus(new Vec3(5, 2, 0)).length(), 1e-12, "the point " + p);
+        assertEquals(0, m.inversePoint(p).minus(new Vec3(1, 0, 0)).length(), 1e-12, "the inverse undoes it");
+        assertEquals(0, m.vector(Vec3.X).minus(new Vec3(0, 2, 0)).length(), 1e-12, "directions ignore the translation");
+    }
+}

@@ -1,0 +1,75 @@
+package viscomp.raytrace.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+
+import viscomp.grading.Graded;
+import viscomp.raytrace.TestScenes;
+import viscomp.raytrace.TestScenes.AxisSquare;
+import viscomp.raytrace.accel.BruteForce;
+import viscomp.raytrace.light.Attenuation;
+import viscomp.raytrace.light.DirectionalLight;
+import viscomp.raytrace.light.LightSample;
+import viscomp.raytrace.light.PointLight;
+import viscomp.raytrace.math.Color;
+import viscomp.raytrace.math.Vec3;
+import viscomp.raytrace.scene.Scene;
+
+class ShadowTest {
+    /** An occluding square at height y = 2 over the origin (the test double, not the students' shapes). */
+    private static final AxisSquare ROOF = new AxisSquare(1, 2, 0, 0, 1);
+
+    private static RayTracer tracerWith(AxisSquare occluder) {
+        Scene scene = TestScenes.scene(TestScenes.camera(new Vec3(0, 5, 5), Vec3.ZERO), TestScenes.settings(8, 8),
+                TestScenes.objects(occluder, TestScenes.diffuse(Color.WHITE)), List.of());
+        return new RayTracer(scene, new BruteForce(scene.shapes()));
+    }
+
+    private static LightSample towards(Vec3 from, Vec3 light) {
+        LightSample s = new LightSample();
+        new PointLight(light, Color.WHITE, Attenuation.NONE).sample(from, 0, null, s);
+        return s;
+    }
+
+    @Test
+    @Graded(lab = "raytrace-shadows", points = 2, hint = "Step 1: cast a ray from the point towards the light; if it hits something before the light, the light is hidden")
+    void aLightBehindAnOccluderIsHiddenAndOneInFrontIsNot() {
+        RayTracer tracer = tracerWith(ROOF);
+        TraceContext ctx = new TraceContext(2);
+        Vec3 p = Vec3.ZERO;
+        assertFalse(tracer.isVisible(p, Vec3.Y, towards(p, new Vec3(0, 5, 0)), ctx),
+                "a point light at (0,5,0) above the square at y = 2 cannot be seen from the origin below it");
+        assertTrue(tracer.isVisible(p, Vec3.Y, towards(p, new Vec3(0, 1.5, 0)), ctx),
+                "a point light at (0,1.5,0), between the origin and the square, is visible: only occluders before the light count");
+        assertTrue(tracer.isVisible(p, Vec3.Y, towards(p, new Vec3(4, 5, 0)), ctx),
+                "a point light at (4,5,0) is seen past the square's edge");
+        assertEquals(3, ctx.counters.shadowRays, "one shadow ray per test");
+    }
+
+    @Test
+    @Graded(lab = "raytrace-shadows", points = 1, hint = "Step 1: a directional light is infinitely far away: anything along the ray hides it")
+    void aDirectionalLightIsHiddenByAnythingAlongItsDirection() {
+        RayTracer tracer = tracerWith(new AxisSquare(1, 200, 0, 0, 150));
+        TraceContext ctx = new TraceContext(2);
+        LightSample sun = new LightSample();
+        new DirectionalLight(new Vec3(0, 1, 0), Color.WHITE).sample(Vec3.ZERO, 0, null, sun);
+        assertFalse(tracer.isVisible(Vec3.ZERO, Vec3.Y, sun, ctx), "a square 200 units overhead hides a light straight up");
+        LightSample slanted = new LightSample();
+        new DirectionalLight(new Vec3(1, 0.5, 0), Color.WHITE).sample(Vec3.ZERO, 0, null, slanted);
+        assertTrue(tracer.isVisible(Vec3.ZERO, Vec3.Y, slanted, ctx), "towards (1, 0.5, 0) the square is missed (it reaches x = 150 at y = 200)");
+    }
+
+    @Test
+    void aPointOnTheSurfaceDoesNotShadowItself() {
+        // The square itself as the surface: a point on it, lit from above, must not be hidden by the square.
+        RayTracer tracer = tracerWith(ROOF);
+        TraceContext ctx = new TraceContext(2);
+        Vec3 onRoof = new Vec3(0.3, 2, -0.2);
+        assertTrue(tracer.isVisible(onRoof, Vec3.Y, towards(onRoof, new Vec3(0, 6, 0)), ctx), "the shadow ray starts off the surface");
+    }
+}
