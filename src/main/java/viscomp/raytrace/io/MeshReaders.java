@@ -30,6 +30,7 @@ public final class MeshReaders {
 
     /** Parses a number of a mesh file, with the file and line in the complaint when it is not a finite number. */
     static double number(String token, String file, int line, String what) {
+        if (isNonFiniteSpelling(token)) throw new BadInputException(file, line, what + " is not a finite number (" + token + ")");
         double v;
         try {
             v = Double.parseDouble(token);
@@ -38,6 +39,14 @@ public final class MeshReaders {
         }
         if (!Double.isFinite(v)) throw new BadInputException(file, line, what + " is not a finite number (" + token + ")");
         return v;
+    }
+
+    /** NaN and infinity as files spell them (nan, -inf, .inf, Infinity, ...), which Double.parseDouble only partly reads. */
+    static boolean isNonFiniteSpelling(String token) {
+        String t = token.trim().toLowerCase(java.util.Locale.ROOT);
+        if (t.startsWith("+") || t.startsWith("-")) t = t.substring(1);
+        if (t.startsWith(".")) t = t.substring(1);
+        return t.equals("nan") || t.equals("inf") || t.equals("infinity");
     }
 
     static int integer(String token, String file, int line, String what) {

@@ -52,6 +52,7 @@ public abstract sealed class YamlNode {
 
     public double asDouble(String what) {
         if (this instanceof YamlScalar s && !s.isNull) {
+            if (MeshReaders.isNonFiniteSpelling(s.text)) throw error(what + ": expected a finite number, found " + s.text);
             try {
                 double v = Double.parseDouble(s.text.trim());
                 if (!Double.isFinite(v)) throw error(what + ": expected a finite number, found " + s.text);

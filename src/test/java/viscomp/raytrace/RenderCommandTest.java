@@ -1,0 +1,121 @@
+package viscomp.raytrace;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import javax.imageio.ImageIO;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+
+import viscomp.cli.Main;
+
+/** {@code render SCENE ... --out F.png --stats S.json}: the command-line contract of DESIGN.md. */
+class RenderCommandTest {
+    @TempDir
+    Path dir;
+
+    record Result(int code, String out, String err) {}
+
+    static Result run(String... args) {
+        StringWriter out = new StringWriter(), err = new StringWriter();
+        int code = Main.run(args, new PrintWriter(out), new PrintWriter(err));
+        return new Result(code, out.toString(), err.toString());
+    }
+
+    private Path scene(String yaml) throws IOException {
+        Path f = dir.resolve("scene.yaml");
+        Files.writeString(f, yaml);
+        return f;
+    }
+
+    private static final String SPHERES = """
+            camera: {eye: [0, 1, 4], lookAt: [0, 0.5, 0], fov: 50}
+            render: {width: 64, height: 48}
+            materials:
+              matte: {ambient: 0.1, diffuse: [0.8, 0.5, 0.3]}
+            lights:
+              - point: {position: [2, 4, 3], color: 1}
+            shapes:
+              - plane: {normal: [0, 1, 0], material: matte}
+              - sphere: {center: [-0.6, 0.5, 0], radius: 0.5, material: matte}
+              - sphere: {center: [0.6, 0.5, 0], radius: 0.5, material: matte}
+            """;
+
+    @Test
+    void renderWritesThePngAndTheStatsWithEveryFieldDesignMdNames() throws IOException {
+        Path png = dir.resolve("out/spheres.png"), json = dir.resolve("out/stats.json");
+        Result r = run("render", scene(SPHERES).toString(), "--width", "32", "--height", "24", "--spp", "4", "--threads", "2",
+                "--accel", "none", "--max-depth", "2", "--out", png.toString(), "--stats", json.toString());
+        assertEquals(0, r.code(), r.err());
+        BufferedImage image = ImageIO.read(png.toFile());
+        assertEquals(32, image.getWidth(), "--width overrides the scene");
+        assertEquals(24, image.getHeight());
+        JsonNode s = new ObjectMapper().readTree(json.toFile());
+        for (String field : new String[] {"scene", "width", "height", "samplesPerPixel", "threads", "accelerator", "primitives",
+                "buildMillis", "renderMillis", "rays", "tests"}) {
+            assertTrue(s.has(field), "--stats has '" + field + "': " + s);
+        }
+        for (String ray : new String[] {"primary", "shadow", "reflection", "refraction"}) assertTrue(s.get("rays").has(ray), "rays." + ray);
+        assertTrue(s.get("tests").has("primitive") && s.get("tests").has("box"));
+        assertEquals(32 * 24 * 4, s.get("rays").get("primary").asLong(), "primary rays: one per sample");
+        assertEquals(0, s.get("rays").get("reflection").asLong(), "diffuse spheres: no reflection rays");
+        assertEquals(0, s.get("rays").get("refraction").asLong(), "diffuse spheres: no refraction rays");
+        assertEquals("none", s.get("accelerator").asText());
+        assertEquals(3, s.get("primitives").asLong());
+        assertEquals(2, s.get("threads").asInt());
+        assertTrue(r.out().contains(png.toString()), r.out());
+    }
+
+    @Test
+    void aBadSceneExitsWithTwoNamingTheFileAndLineAndLeavesNoOutput() throws IOException {
+        Path png = dir.resolve("x.png"), json = dir.resolve("x.json");
+        Path bad = scene(SPHERES.replace("radius: 0.5, material: matte}\n  - sphere", "radius: -0.5, material: matte}\n  - sphere"));
+        Result r = run("render", bad.toString(), "--out", png.toString(), "--stats", json.toString());
+        assertEquals(2, r.code(), r.out() + r.err());
+        assertTrue(r.err().contains("scene.yaml:9:") && r.err().contains("radius"), "file, line and problem: " + r.err());
+        assertFalse(Files.exists(png) || Files.exists(json), "no partial output");
+        Result missing = run("render", dir.resolve("nowhere.yaml").toString(), "--out", png.toString());
+        assertEquals(2, missing.code());
+        assertTrue(missing.err().contains("nowhere.yaml"), missing.err());
+    }
+
+    @Test
+    void anAcceleratorThatIsNotBuiltOrUnknownIsBadUsage() throws IOException {
+        Path png = dir.resolve("x.png");
+        for (String accel : new String[] {"bvh", "kdtree", "octree"}) {
+            Result r = run("render", scene(SPHERES).toString(), "--accel", accel, "--out", png.toString());
+            if (viscomp.raytrace.accel.AcceleratorKind.byId(accel) != null
+                    && viscomp.raytrace.accel.Accelerators.isAvailable(viscomp.raytrace.accel.AcceleratorKind.byId(accel))) continue;
+            assertEquals(2, r.code(), accel + ": " + r.err());
+            assertTrue(r.err().contains("--accel " + accel) && r.err().contains("none"), "names the value and what exists: " + r.err());
+            assertFalse(Files.exists(png));
+        }
+        Result spp = run("render", scene(SPHERES).toString(), "--spp", "3", "--out", png.toString());
+        assertEquals(2, spp.code());
+        assertTrue(spp.err().contains("square"), spp.err());
+    }
+
+    @Test
+    void theCse167FormatRendersFromTheCommandLine() throws IOException {
+        Path test = dir.resolve("tiny.test");
+        Files.writeString(test, "size 20 10\ncamera 0 0 4 0 0 0 0 1 0 30\nambient .5 0 0\nsphere 0 0 0 1\n");
+        Path png = dir.resolve("tiny.png");
+        Result r = run("render", test.toString(), "--out", png.toString());
+        assertEquals(0, r.code(), r.err());
+        BufferedImage image = ImageIO.read(png.toFile());
+        assertEquals(127 << 16, image.getRGB(10, 5) & 0xffffff, "ambient 0.5 truncated to 127, as the course's renderer did");
+        assertEquals(0, image.getRGB(0, 0) & 0xffffff, "black background");
+    }
+}
