@@ -13,7 +13,10 @@ public final class Labs {
 
     private static final List<Supplier<GlLab>> ALL = List.of(
             TexturedQuadLab::new,
-            TextureObjectLab::new);
+            TextureObjectLab::new,
+            BumpMappingLab::new,
+            DisplacementMappingLab::new,
+            ShadowMapLab::new);
 
     public static List<GlLab> all() {
         return ALL.stream().map(Supplier::get).collect(Collectors.toList());

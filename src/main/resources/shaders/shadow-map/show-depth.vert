@@ -1,0 +1,11 @@
+#version 330 core
+// A full-screen triangle from gl_VertexID alone (no vertex buffer): for showing the shadow buffer.
+
+out vec2 uv;
+
+void main()
+{
+    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2); // (0,0), (2,0), (0,2)
+    uv = p;
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}
