@@ -72,7 +72,7 @@ public final class BumpMappingLab extends GlLab {
     static final float[] BACKGROUND = {0.1f, 0.1f, 0.12f};
     static final float[] SILHOUETTE_BACKGROUND = {0.85f, 0.86f, 0.9f};
     static final float[] DEFAULT_LIGHT = normalize(-0.55f, 0.55f, 0.63f);
-    private static final float[] NO_BASE_COLOUR = {0.8f, 0.8f, 0.8f};
+    private static final float[] UNUSED_BASE_COLOUR = {0.8f, 0.8f, 0.8f};
     /** Demo only: degrees a second the sphere turns about its axis (snapshots are at time 0). */
     private static final double TURN_DEGREES_PER_SECOND = 12;
 
@@ -107,11 +107,17 @@ public final class BumpMappingLab extends GlLab {
     @Override
     public List<LabKey> keys() {
         return List.of(
-                new LabKey('b', "bumps higher (bump scale x 1.5)", () -> setBumpScale(bumpScale * 1.5f)),
-                new LabKey('v', "bumps lower (bump scale / 1.5)", () -> setBumpScale(bumpScale / 1.5f)),
-                new LabKey('w', "handedness: use the tangent's w, or ignore it (the pitfall)", () -> setHandedness(
-                        handedness() == Handedness.FROM_TANGENT_W ? Handedness.IGNORED : Handedness.FROM_TANGENT_W)),
+                new LabKey('b', "bumps higher (bump scale x 1.5)", () -> tell(() -> setBumpScale(bumpScale * 1.5f))),
+                new LabKey('v', "bumps lower (bump scale / 1.5)", () -> tell(() -> setBumpScale(bumpScale / 1.5f))),
+                new LabKey('w', "handedness: use the tangent's w, or ignore it (the pitfall)", () -> tell(() -> setHandedness(
+                        handedness() == Handedness.FROM_TANGENT_W ? Handedness.IGNORED : Handedness.FROM_TANGENT_W))),
                 new LabKey('l', "move the light (45 degrees about the view axis)", this::turnLight));
+    }
+
+    /** Runs a key's change and prints the values it leads to, so the demo's audience knows the numbers. */
+    private void tell(Runnable change) {
+        change.run();
+        System.out.println(name() + ": bump scale " + bumpScale + ", handedness " + handedness());
     }
 
     // ---- parameters a student (or a test) turns ---------------------------------------------------------
@@ -211,9 +217,9 @@ public final class BumpMappingLab extends GlLab {
             int half = frame.width() / 2;
             Matrix4f projection = sphereProjection(half / (float) frame.height());
             gl.glViewport(0, 0, half, frame.height());
-            program.draw(gl, sphere, modelView, projection, look(BumpProgram.Shading.SPHERE_NORMAL, true, useW));
+            program.draw(gl, sphere, modelView, projection, look(BumpProgram.Shading.SPHERE_NORMAL, useW));
             gl.glViewport(half, 0, half, frame.height());
-            program.draw(gl, sphere, modelView, projection, look(BumpProgram.Shading.BUMP, true, useW));
+            program.draw(gl, sphere, modelView, projection, look(BumpProgram.Shading.BUMP, useW));
             gl.glViewport(0, 0, frame.width(), frame.height());
         } else {
             BumpProgram.Shading shading = switch (mode) {
@@ -222,14 +228,15 @@ public final class BumpMappingLab extends GlLab {
                 case BUMPY_SPHERE -> BumpProgram.Shading.BUMP;
                 default -> BumpProgram.Shading.NORMAL_MAP;
             };
-            program.draw(gl, sphere, modelView, sphereProjection(frame.aspect()), look(shading, true, useW));
+            program.draw(gl, sphere, modelView, sphereProjection(frame.aspect()), look(shading, useW));
         }
         gl.glDisable(GL_CULL_FACE);
         gl.glDisable(GL_DEPTH_TEST);
     }
 
-    private BumpProgram.Look look(BumpProgram.Shading shading, boolean colourMap, boolean useW) {
-        return new BumpProgram.Look(shading, bumpScale, useW, lightDirection, colourMap, NO_BASE_COLOUR, maskOnly);
+    /** Every mode of this lab shows the colour map (the base colour is for the displacement lab's clay sphere). */
+    private BumpProgram.Look look(BumpProgram.Shading shading, boolean useW) {
+        return new BumpProgram.Look(shading, bumpScale, useW, lightDirection, true, UNUSED_BASE_COLOUR, maskOnly);
     }
 
     private void bindMaps(GL3 gl) {

@@ -3,6 +3,7 @@ package viscomp.texture;
 import static com.jogamp.opengl.GL.*;
 
 import com.jogamp.math.Matrix4f;
+import com.jogamp.math.Vec3f;
 import com.jogamp.opengl.GL3;
 
 import java.io.File;
@@ -92,13 +93,18 @@ public final class DisplacementMappingLab extends GlLab {
     @Override
     public List<LabKey> keys() {
         return List.of(
-                new LabKey('u', "heights up (height scale x 1.5)", () -> setHeightScale(heightScale * 1.5f)),
-                new LabKey('d', "heights down (height scale / 1.5)", () -> setHeightScale(heightScale / 1.5f)),
+                new LabKey('u', "heights up (height scale x 1.5)", () -> tell(heightScale * 1.5f)),
+                new LabKey('d', "heights down (height scale / 1.5)", () -> tell(heightScale / 1.5f)),
                 new LabKey('l', "move the light (45 degrees about the view axis)", () -> {
                     float c = (float) Math.cos(Math.PI / 4), s = (float) Math.sin(Math.PI / 4);
                     float[] l = lightDirection;
                     lightDirection = BumpMappingLab.normalize(c * l[0] - s * l[1], s * l[0] + c * l[1], l[2]);
                 }));
+    }
+
+    private void tell(float scale) {
+        setHeightScale(scale);
+        System.out.println(name() + ": height scale " + scale + " (the unit sphere's radius is 1)");
     }
 
     // ---- parameters ---------------------------------------------------------------------------------------
@@ -211,8 +217,7 @@ public final class DisplacementMappingLab extends GlLab {
                 }
             }
             case DISPLACED_GRID -> {
-                Matrix4f view = new Matrix4f().setToLookAt(new com.jogamp.math.Vec3f(0, 1.5f, 2.3f),
-                        new com.jogamp.math.Vec3f(0, -0.1f, 0), new com.jogamp.math.Vec3f(0, 1, 0), new Matrix4f());
+                Matrix4f view = new Matrix4f().setToLookAt(new Vec3f(0, 1.5f, 2.3f), new Vec3f(0, -0.1f, 0), new Vec3f(0, 1, 0), new Matrix4f());
                 Matrix4f projection = new Matrix4f().setToPerspective((float) Math.toRadians(45), frame.aspect(), 0.1f, 20f);
                 float lod = (float) Math.max(0, log2(heightMap.width() / (double) GRID_CELLS));
                 gl.glDisable(GL_CULL_FACE); // the grid is one-sided; its edges show the back when the relief is steep

@@ -65,7 +65,7 @@ public final class ShadowMapLab extends GlLab {
         LIGHT_DEPTH(View.LIGHT_DEPTH, DEFAULT_SETTINGS, "the shadow buffer itself, as the light sees the scene: the length of L, near = bright"),
         LOW_RESOLUTION(View.SHADED, new Settings(256, 0.08f, false), "a 256 x 256 map: each texel covers a patch of floor and the shadow's edge turns to steps"),
         NO_BIAS(View.SHADED, new Settings(1024, 0f, false), "bias 0: shadow acne, the lit surfaces shadow themselves in stripes"),
-        LARGE_BIAS(View.SHADED, new Settings(1024, 0.5f, false), "bias 0.5: peter panning, the shadow comes loose from the foot of the box"),
+        LARGE_BIAS(View.SHADED, new Settings(1024, 0.5f, false), "bias 0.5: peter panning, the thin wall's shadow comes loose from its foot"),
         PCF(View.SHADED, new Settings(512, 0.12f, true), "percentage-closer filtering: the 3 x 3 tests around each point averaged, soft steps on a 512 map"),
         SHADOW_MASK(View.MASK, DEFAULT_SETTINGS, "the shadow test alone: white lit, black in shadow, red where no surface is");
 
@@ -142,12 +142,19 @@ public final class ShadowMapLab extends GlLab {
     @Override
     public List<LabKey> keys() {
         return List.of(
-                new LabKey('b', "bias up (x 2, from 0 to 0.005)", () -> setBias(settings().bias() == 0 ? 0.005f : settings().bias() * 2)),
-                new LabKey('v', "bias down (/ 2, to 0 below 0.005)", () -> setBias(settings().bias() <= 0.005f ? 0 : settings().bias() / 2)),
-                new LabKey('r', "shadow map resolution: next of 256, 512, 1024, 2048, 4096", this::nextResolution),
-                new LabKey('f', "percentage-closer filtering on/off", () -> setPcf(!settings().pcf())),
+                new LabKey('b', "bias up (x 2, from 0 to 0.005)", () -> tell(() -> setBias(settings().bias() == 0 ? 0.005f : settings().bias() * 2))),
+                new LabKey('v', "bias down (/ 2, to 0 below 0.005)", () -> tell(() -> setBias(settings().bias() <= 0.005f ? 0 : settings().bias() / 2))),
+                new LabKey('r', "shadow map resolution: next of 256, 512, 1024, 2048, 4096", () -> tell(this::nextResolution)),
+                new LabKey('f', "percentage-closer filtering on/off", () -> tell(() -> setPcf(!settings().pcf()))),
                 new LabKey('l', "move the light (15 degrees about the vertical)", () -> setScene(scene.withLightTurned(15))),
                 new LabKey('g', "move the geometry (raise the sphere, from 0.8 to 2.3 and round)", this::raiseSphere));
+    }
+
+    /** Runs a key's change and prints the settings it leads to, so the demo's audience knows the numbers. */
+    private void tell(Runnable change) {
+        change.run();
+        Settings s = settings();
+        System.out.println(name() + ": resolution " + s.resolution() + ", bias " + s.bias() + ", PCF " + (s.pcf() ? "on" : "off"));
     }
 
     // ---- parameters ---------------------------------------------------------------------------------------
