@@ -49,6 +49,8 @@ public record MeshData(float[] positions, float[] normals, float[] texCoords, fl
      * front (+z, phi = pi) and on through +x; latitude theta from -pi/2 (south) to pi/2 (north):
      * {@code P = r (-cos(theta) sin(phi), sin(theta), -cos(theta) cos(phi))}, so seen from +z, s grows to the right.
      * Each pole is a row of vertices (one per column) with the column's s; the degenerate triangles there are left out.
+     * (So a displacement by a map that varies along s at t = 0 or 1 moves the pole's copies apart, opening
+     * hairline cracks at the poles; a map that is constant along its top and bottom rows does not.)
      *
      * @param slices at least 3 (and even for {@link UvLayout#MIRRORED}, whose two halves get {@code slices / 2} each)
      * @param stacks at least 2
