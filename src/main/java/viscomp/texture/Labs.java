@@ -13,7 +13,13 @@ public final class Labs {
 
     private static final List<Supplier<GlLab>> ALL = List.of(
             TexturedQuadLab::new,
-            TextureObjectLab::new);
+            TextureObjectLab::new,
+            WrapModesLab::new,
+            MipmapFiltersLab::new,
+            TextureShadingLab::new,
+            TextureAsMaterialLab::new,
+            LightMapLab::new,
+            SupersamplingLab::new);
 
     public static List<GlLab> all() {
         return ALL.stream().map(Supplier::get).collect(Collectors.toList());

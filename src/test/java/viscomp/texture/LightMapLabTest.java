@@ -1,0 +1,170 @@
+package viscomp.texture;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.junit.jupiter.api.io.TempDir;
+
+import viscomp.gl.Counters;
+import viscomp.gl.GlExtension;
+import viscomp.gl.GlThread;
+import viscomp.gl.Snapshots;
+import viscomp.grading.Graded;
+import viscomp.testing.Images;
+import viscomp.texture.LightMapLab.Mode;
+import viscomp.texture.LightMapLab.PointLight;
+
+/**
+ * The light map's values, the product of the two maps, and the cache. The texture map is a 64 x 64 UV
+ * grid repeated twice across the wall, so the surface cache is 128 x 64 and a 128 x 64 snapshot shows
+ * one cache texel a pixel.
+ */
+@ExtendWith(GlExtension.class)
+class LightMapLabTest {
+    static final int TEXELS = 64;
+    static final int WIDTH = TEXELS * LightMapLab.TILES_S, HEIGHT = TEXELS * LightMapLab.TILES_T;
+    static final float[] DARK = {0, 0, 0};
+
+    @TempDir
+    Path dir;
+    File grid;
+
+    @BeforeEach
+    void writeGrid() {
+        grid = Images.write(TextureGenerator.uvGrid(TEXELS, TEXELS, 4, 4, false), dir.resolve("grid.png"), "png");
+    }
+
+    private LightMapLab lab() {
+        LightMapLab lab = new LightMapLab();
+        lab.setTextureFile(grid);
+        return lab;
+    }
+
+    private BufferedImage snapshot(GlThread gl, Mode mode) {
+        return Snapshots.render(gl, lab(), mode.ordinal(), WIDTH, HEIGHT, 2, java.time.Duration.ofSeconds(30));
+    }
+
+    @Test
+    @Graded(lab = "light-map", points = 1, hint = "Step 1: the irradiance of a luxel, I cos(theta) / r^2")
+    void eachLuxelHoldsTheIrradianceICosThetaOverRSquared() {
+        // Three luxels across a wall three times as wide as high; the light half a wall-height in front of the middle one.
+        PointLight light = new PointLight(0.5f, 0.5f, 0.5f, 0.1f, 0.05f, 0.02f);
+        float[] map = LightMapLab.computeLightMap(3, 1, 3, DARK, List.of(light));
+        // The middle luxel is the light's foot: theta = 0, r = 0.5, E = I / 0.25.
+        assertArrayEquals(new float[] {0.4f, 0.2f, 0.08f}, new float[] {map[3], map[4], map[5]}, 1e-5f,
+                "the luxel under the light: E = I / d^2");
+        // The left luxel is 1 to the side: r^2 = 1.25, cos(theta) = 0.5 / sqrt(1.25).
+        float factor = (float) (0.5 / Math.sqrt(1.25) / 1.25);
+        assertArrayEquals(new float[] {0.1f * factor, 0.05f * factor, 0.02f * factor}, new float[] {map[0], map[1], map[2]}, 1e-5f,
+                "the luxel one wall-height to the side: E = I cos(theta) / r^2");
+        assertEquals(map[0], map[6], 1e-6f, "the luxels left and right of the light are lit alike");
+    }
+
+    @Test
+    void lightsAddUpOnTheAmbientAndTheSumIsClampedToOne() {
+        PointLight a = new PointLight(0.5f, 0.5f, 0.5f, 0.1f, 0.1f, 0.1f);
+        PointLight bright = new PointLight(0.5f, 0.5f, 0.5f, 1f, 1f, 1f);
+        float[] ambient = {0.1f, 0.2f, 0.3f};
+        float[] one = LightMapLab.computeLightMap(1, 1, 1, ambient, List.of(a));
+        float[] two = LightMapLab.computeLightMap(1, 1, 1, ambient, List.of(a, a));
+        assertArrayEquals(new float[] {0.5f, 0.6f, 0.7f}, one, 1e-5f, "ambient + I / d^2");
+        assertArrayEquals(new float[] {0.9f, 1.0f, 1.0f}, two, 1e-5f, "ambient + two lights, clamped to 1");
+        assertArrayEquals(new float[] {1, 1, 1}, LightMapLab.computeLightMap(1, 1, 1, ambient, List.of(bright)), 0f, "clamped to 1");
+    }
+
+    @Test
+    @Graded(lab = "light-map", points = 2, hint = "Step 2: the product of texture map and light map")
+    void bothShowsTheTextureMapTimesTheLightMap(GlThread gl) {
+        BufferedImage texture = snapshot(gl, Mode.TEXTURE_ONLY);
+        BufferedImage light = snapshot(gl, Mode.LIGHT_MAP_ONLY);
+        BufferedImage both = snapshot(gl, Mode.BOTH);
+        for (int y = 0; y < HEIGHT; y++) {
+            for (int x = 0; x < WIDTH; x++) {
+                int t = texture.getRGB(x, y), l = light.getRGB(x, y), seen = both.getRGB(x, y);
+                int expected = 0;
+                for (int shift = 16; shift >= 0; shift -= 8) {
+                    expected |= Math.round((t >> shift & 0xff) * (l >> shift & 0xff) / 255f) << shift;
+                }
+                if (Images.channelDistance(expected, seen) > 2) {
+                    fail("both at pixel (" + x + ", " + y + "): expected texture " + Images.hex(t) + " x light map "
+                            + Images.hex(l) + " = " + Images.hex(expected) + ", saw " + Images.hex(seen));
+                }
+            }
+        }
+    }
+
+    @Test
+    @Graded(lab = "light-map", points = 1, hint = "Step 3: draw the product into the cache only when an input changed")
+    void theProductIsCachedAndRedrawnOnlyWhenALightChanges(GlThread gl) {
+        LightMapLab lab = lab();
+        try (OffscreenLab run = OffscreenLab.open(gl, lab, Mode.BOTH.ordinal(), WIDTH, HEIGHT)) {
+            BufferedImage lit = run.draw(5);
+            assertEquals(1, lab.counters().get(LightMapLab.PRODUCT_RENDERS), "products drawn into the cache for 5 frames");
+
+            run.call(g -> {
+                lab.setLampOn(false);
+                return null;
+            });
+            BufferedImage unlit = run.draw(3);
+            assertEquals(2, lab.counters().get(LightMapLab.LIGHT_MAP_UPLOADS), "light maps uploaded: at init, after the lamp went off");
+            assertEquals(2, lab.counters().get(LightMapLab.PRODUCT_RENDERS), "products: the first, and one after the light map changed");
+            assertTrue(Images.b(unlit.getRGB(WIDTH * 3 / 4, HEIGHT / 2)) < Images.b(lit.getRGB(WIDTH * 3 / 4, HEIGHT / 2)),
+                    "with the blue lamp off the cached product is darker under it (so the cache was redrawn)");
+
+            run.call(g -> {
+                lab.setLampOn(false); // no change
+                return null;
+            });
+            run.draw(3);
+            assertEquals(2, lab.counters().get(LightMapLab.PRODUCT_RENDERS), "products after switching off a lamp that was off");
+            assertEquals(1, lab.counters().get(Counters.TEXTURE_UPLOADS), "the texture map is uploaded once");
+        }
+    }
+
+    @Test
+    void noProductIsDrawnInTheModesThatDoNotShowIt(GlThread gl) {
+        LightMapLab lab = lab();
+        try (OffscreenLab run = OffscreenLab.open(gl, lab, Mode.TEXTURE_ONLY.ordinal(), WIDTH, HEIGHT)) {
+            run.draw(2);
+            run.selectMode(Mode.LIGHT_MAP_ONLY.ordinal());
+            run.draw(2);
+            run.selectMode(Mode.LIGHT_MAP_LUXELS.ordinal());
+            run.draw(2);
+            assertEquals(0, lab.counters().get(LightMapLab.PRODUCT_RENDERS), "products drawn while only one map is shown");
+            run.selectMode(Mode.BOTH.ordinal());
+            run.draw(2);
+            assertEquals(1, lab.counters().get(LightMapLab.PRODUCT_RENDERS), "products once both are shown");
+        }
+    }
+
+    @Test
+    void theLuxelModeShowsTheLightMapsLowResolution(GlThread gl) {
+        LightMapLab probe = lab();
+        int luxels;
+        try (OffscreenLab run = OffscreenLab.open(gl, probe, 0, 8, 8)) {
+            luxels = probe.lightMapWidth();
+        }
+        assertEquals(2 * LightMapLab.LIGHT_MAP_HEIGHT, luxels, "luxels across a wall twice as wide as high");
+        BufferedImage image = snapshot(gl, Mode.LIGHT_MAP_LUXELS);
+        // Along a row the colour changes only where one luxel ends and the next begins: at most luxels - 1 times.
+        int row = HEIGHT / 2 + 1, changes = 0;
+        for (int x = 1; x < WIDTH; x++) if (image.getRGB(x, row) != image.getRGB(x - 1, row)) changes++;
+        assertTrue(changes > 0 && changes <= luxels - 1, "colour changes along row " + row + ": expected 1 to " + (luxels - 1)
+                + " (one per luxel edge), saw " + changes);
+        BufferedImage blended = snapshot(gl, Mode.LIGHT_MAP_ONLY);
+        int smoothChanges = 0;
+        for (int x = 1; x < WIDTH; x++) if (blended.getRGB(x, row) != blended.getRGB(x - 1, row)) smoothChanges++;
+        assertTrue(smoothChanges > changes, "GL_LINEAR blends between luxels: more changes along the row (" + smoothChanges
+                + ") than luxel edges (" + changes + ")");
+    }
+}
