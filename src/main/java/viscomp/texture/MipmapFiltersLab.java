@@ -209,15 +209,15 @@ public final class MipmapFiltersLab extends GlLab {
             // Without its levels the texture is incomplete and samples black: say why instead.
             throw new IllegalStateException("GL_" + mode.min + " reads MIP levels, but the texture has none yet (step 3: glGenerateMipmap)");
         }
+        if (maxAnisotropy > 1) {
+            // 1 switches anisotropic filtering off again; more than the driver's maximum is an error.
+            gl.glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, Math.min(mode.anisotropy, maxAnisotropy));
+        }
         // BEGIN SOLUTION
         // STUB: throw new UnsupportedOperationException("Lab 4 (mipmap-filters) step 2: set GL_TEXTURE_MIN_FILTER and GL_TEXTURE_MAG_FILTER from mode.min and mode.mag");
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mode.min.glValue);
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mode.mag.glValue);
         // END SOLUTION
-        if (maxAnisotropy > 1) {
-            // 1 switches anisotropic filtering off again; more than the driver's maximum is an error.
-            gl.glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, Math.min(mode.anisotropy, maxAnisotropy));
-        }
     }
 
     /** Step 3: the MIP pyramid of the image, made by the driver, once, and only when a filter reads it. */

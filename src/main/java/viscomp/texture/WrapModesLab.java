@@ -148,14 +148,14 @@ public final class WrapModesLab extends GlLab {
 
     /** Sets the wrap parameters of the bound texture for this mode. */
     private void applyWrap(GL3 gl, Mode mode) {
+        counters.increment(WRAP_PARAMETER_SETS);
+        wrapInTexture = mode;
         // BEGIN SOLUTION
         // STUB: throw new UnsupportedOperationException("Lab 3 (wrap-modes) step 2: set GL_TEXTURE_WRAP_S and GL_TEXTURE_WRAP_T from mode.s and mode.t, and the border colour");
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, mode.s.glValue);
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, mode.t.glValue);
         gl.glTexParameterfv(GL_TEXTURE_2D, GL3.GL_TEXTURE_BORDER_COLOR, BORDER_COLOUR, 0);
         // END SOLUTION
-        counters.increment(WRAP_PARAMETER_SETS);
-        wrapInTexture = mode;
     }
 
     @Override

@@ -8,7 +8,9 @@ import java.awt.image.BufferedImage;
 import java.io.File;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
@@ -38,7 +40,14 @@ class TextureAsMaterialLabTest {
     @TempDir
     Path dir;
 
+    /** Snapshots by texture colour and mode: the tests ask for the same few again and again. */
+    private static final Map<String, BufferedImage> SNAPSHOTS = new HashMap<>();
+
     private BufferedImage snapshot(GlThread gl, int textureColour, Mode mode) {
+        return SNAPSHOTS.computeIfAbsent(Images.hex(textureColour) + mode, key -> render(gl, textureColour, mode));
+    }
+
+    private BufferedImage render(GlThread gl, int textureColour, Mode mode) {
         File file = Images.write(TextureGenerator.checkerboard(16, 16, 1, textureColour, textureColour),
                 dir.resolve(Images.hex(textureColour).substring(1) + ".png"), "png");
         TextureAsMaterialLab lab = new TextureAsMaterialLab();
@@ -46,15 +55,18 @@ class TextureAsMaterialLabTest {
         return Snapshots.render(gl, lab, mode.ordinal(), SIZE, SIZE);
     }
 
-    /** The panel's pixels: where the texture as label shows the texture's colour (the background never does). */
+    static final int BACKGROUND = 0x1a1a1f; // the clear colour
+
+    /** The panel's pixels: where the untextured material is lit (at least ka Ia, far from the background). */
     private List<int[]> panel(GlThread gl) {
-        BufferedImage label = snapshot(gl, COLOUR, Mode.TEXTURE_AS_LABEL);
+        BufferedImage material = snapshot(gl, COLOUR, Mode.MATERIAL);
         List<int[]> pixels = new ArrayList<>();
         for (int y = 0; y < SIZE; y++) {
             for (int x = 0; x < SIZE; x++) {
-                if (Images.channelDistance(label.getRGB(x, y), COLOUR) <= 1) pixels.add(new int[] {x, y});
+                if (Images.channelDistance(material.getRGB(x, y), BACKGROUND) > 8) pixels.add(new int[] {x, y});
             }
         }
+        assertTrue(pixels.size() > SIZE * SIZE / 5, "the lit panel covers a fifth of the view; " + pixels.size() + " pixels");
         return pixels;
     }
 
@@ -100,10 +112,10 @@ class TextureAsMaterialLabTest {
     @Test
     @Graded(lab = "texture-as-material", points = 1, hint = "Step 2: the texture as label")
     void textureAsLabelShowsTheTextureColourWhateverTheLight(GlThread gl) {
-        List<int[]> panel = panel(gl);
-        assertTrue(panel.size() > SIZE * SIZE / 5, "texture as label: the whole panel shows the texture colour "
-                + Images.hex(COLOUR) + " unlit; only " + panel.size() + " pixels do");
-        assertTrue(panel.stream().anyMatch(p -> p[0] == SIZE / 2 && p[1] == SIZE / 2 + 10), "the panel covers the pixel below the centre");
+        BufferedImage label = snapshot(gl, COLOUR, Mode.TEXTURE_AS_LABEL);
+        for (int[] p : panel(gl)) {
+            Images.assertPixel(label, p[0], p[1], COLOUR, 1, "texture as label: the panel shows the texture colour, unlit");
+        }
     }
 
     @Test
