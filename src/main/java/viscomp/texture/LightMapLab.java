@@ -73,9 +73,13 @@ public final class LightMapLab extends GlLab {
     private static final int MAX_CACHE_SIDE = 2048;
 
     public static final float[] AMBIENT = {0.10f, 0.10f, 0.11f};
-    /** A warm torch on the left, a cool lamp on the right (the L key switches the lamp). */
-    public static final PointLight TORCH = new PointLight(0.22f, 0.62f, 0.35f, 0.150f, 0.108f, 0.063f);
-    public static final PointLight LAMP = new PointLight(0.78f, 0.40f, 0.45f, 0.095f, 0.126f, 0.210f);
+    /**
+     * A warm torch on the left, a cool lamp on the right (the L key switches the lamp). At its foot each
+     * gives about 0.88 in its strongest channel: below 1 with the ambient, so no channel clips and the
+     * hue stays the light's (a clipped red beside a growing green turns a dimmed orange olive).
+     */
+    public static final PointLight TORCH = new PointLight(0.22f, 0.62f, 0.35f, 0.108f, 0.070f, 0.037f);
+    public static final PointLight LAMP = new PointLight(0.78f, 0.40f, 0.45f, 0.083f, 0.110f, 0.172f);
 
     private File textureFile = TextureFiles.file("gravel_color.jpg");
     private int wallProgram;
