@@ -14,9 +14,15 @@ public final class Labs {
     private static final List<Supplier<GlLab>> ALL = List.of(
             TexturedQuadLab::new,
             TextureObjectLab::new,
+            WrapModesLab::new,
+            MipmapFiltersLab::new,
+            TextureShadingLab::new,
+            TextureAsMaterialLab::new,
             BumpMappingLab::new,
             DisplacementMappingLab::new,
-            ShadowMapLab::new);
+            LightMapLab::new,
+            ShadowMapLab::new,
+            SupersamplingLab::new);
 
     public static List<GlLab> all() {
         return ALL.stream().map(Supplier::get).collect(Collectors.toList());
