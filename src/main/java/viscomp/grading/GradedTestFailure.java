@@ -1,0 +1,59 @@
+package viscomp.grading;
+
+import org.opentest4j.AssertionFailedError;
+
+/**
+ * A graded test's failure, its message ending with the lab, the points and the hint. It keeps the
+ * original (for the listener's outcome) and, for an assertion, its expected and actual values and
+ * its stack trace, so the report still points at the line that failed.
+ */
+public final class GradedTestFailure extends AssertionFailedError {
+    private static final long serialVersionUID = 1L;
+    private final transient Throwable original;
+    private final String stub;
+
+    private GradedTestFailure(String message, Object expected, Object actual, Throwable cause, Throwable original, String stub) {
+        super(message, expected, actual, cause);
+        this.original = original;
+        this.stub = stub;
+    }
+
+    private GradedTestFailure(String message, Throwable cause, Throwable original, String stub) {
+        super(message, cause);
+        this.original = original;
+        this.stub = stub;
+    }
+
+    static GradedTestFailure of(Graded graded, Throwable original, String stub) {
+        String base = stub != null ? GradingExtension.NOT_DONE_YET + stub : describe(original);
+        String message = base + "\n    [graded: " + graded.lab() + ", " + PointsTable.pointsWord(graded.points()) + "]"
+                + (graded.hint().isBlank() ? "" : " hint: " + graded.hint());
+        GradedTestFailure failure;
+        if (original instanceof AssertionFailedError a && a.isExpectedDefined() && a.isActualDefined()) {
+            failure = new GradedTestFailure(message, a.getExpected().getValue(), a.getActual().getValue(), a.getCause(), original, stub);
+        } else if (original instanceof AssertionError) {
+            failure = new GradedTestFailure(message, original.getCause(), original, stub);
+        } else {
+            failure = new GradedTestFailure(message, original, original, stub); // an error: keep it as the cause
+        }
+        if (original instanceof AssertionError) failure.setStackTrace(original.getStackTrace());
+        for (Throwable s : original.getSuppressed()) failure.addSuppressed(s);
+        return failure;
+    }
+
+    /** The assertion's message, or the exception's type and message for an error. */
+    static String describe(Throwable t) {
+        if (t instanceof AssertionError) return String.valueOf(t.getMessage());
+        return t.getClass().getName() + (t.getMessage() == null ? "" : ": " + t.getMessage());
+    }
+
+    /** What the test threw before the hint was added. */
+    public Throwable original() {
+        return original;
+    }
+
+    /** The stub message if the test ran into a stub, else null. */
+    public String stub() {
+        return stub;
+    }
+}

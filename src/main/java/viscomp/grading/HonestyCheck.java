@@ -1,0 +1,115 @@
+package viscomp.grading;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import viscomp.BadInputException;
+
+/**
+ * The proof that the grading is honest, from two results.json files: the project's (every graded test
+ * must pass: full marks) and the untouched student skeleton's (every graded test must run and score 0).
+ * A graded test that passes on the skeleton is a failure with its name: either its region has no stub,
+ * or the test does not check the student's step.
+ *
+ * <p>{@code java -cp target/viscomp-labs.jar viscomp.grading.HonestyCheck --project target/grading/results.json
+ * --skeleton SKELETON/target/grading/results.json}; exit code 0 honest, 1 not, 2 a file is missing or malformed.
+ * CI ({@code .ci/run}) runs it after the skeleton's graded tests.
+ */
+public final class HonestyCheck {
+    private HonestyCheck() {}
+
+    /** What the check found: problems (empty when honest) and a summary. */
+    public record Verdict(List<String> problems, List<String> summary) {
+        public boolean honest() {
+            return problems.isEmpty();
+        }
+    }
+
+    public static Verdict check(GradescopeResults project, GradescopeResults skeleton) {
+        List<String> problems = new ArrayList<>();
+        List<String> summary = new ArrayList<>();
+        List<GradescopeResults.Test> full = project.tests() == null ? List.of() : project.tests();
+        if (full.isEmpty()) problems.add("no graded tests ran on the project: nothing to check");
+
+        for (GradescopeResults.Test t : full) {
+            if (!GradescopeResults.PASSED.equals(t.status()) || t.score() < t.maxScore()) {
+                problems.add("not full marks on the project: " + t.name() + " scored " + PointsTable.points(t.score())
+                        + " of " + PointsTable.points(t.maxScore()) + ": " + firstLine(t.output()));
+            }
+        }
+
+        Map<String, GradescopeResults.Test> onSkeleton = new LinkedHashMap<>();
+        if (skeleton.tests() != null) for (GradescopeResults.Test t : skeleton.tests()) onSkeleton.put(t.name(), t);
+        for (GradescopeResults.Test t : full) {
+            GradescopeResults.Test s = onSkeleton.remove(t.name());
+            if (s == null) {
+                problems.add("did not run on the skeleton: " + t.name() + " (graded tests must be JUnit Jupiter tests,"
+                        + " which the skeleton's run selects with -Dgroups=graded; is its class left out as hidden?)");
+            } else if (s.score() > 0 || GradescopeResults.PASSED.equals(s.status())) {
+                problems.add("passes on the skeleton: " + t.name() + " (" + PointsTable.points(s.score()) + " points):"
+                        + " a graded test must score 0 until the student writes the step; its solution region has no"
+                        + " stub, or the test does not check that region");
+            } else if (s.extraData() != null && "not-run".equals(s.extraData().outcome())) {
+                problems.add("did not finish on the skeleton: " + t.name() + " (the skeleton's test run crashed or was stopped)");
+            }
+        }
+        for (String name : onSkeleton.keySet()) {
+            problems.add("graded on the skeleton but not on the project: " + name + " (are the project's results stale?)");
+        }
+
+        summary.add("project: " + PointsTable.points(project.score()) + " of " + PointsTable.points(project.maxScore())
+                + " points from " + full.size() + " graded tests");
+        summary.add("skeleton: " + PointsTable.points(skeleton.score()) + " of " + PointsTable.points(skeleton.maxScore())
+                + " points from " + (skeleton.tests() == null ? 0 : skeleton.tests().size()) + " graded tests");
+        return new Verdict(problems, summary);
+    }
+
+    static String firstLine(String text) {
+        return text == null ? "" : text.lines().findFirst().orElse("");
+    }
+
+    /** Runs the check and returns the exit code. */
+    public static int run(String[] args, PrintStream out, PrintStream err) {
+        Path project = null, skeleton = null;
+        for (int i = 0; i < args.length; i++) {
+            if (args[i].equals("--project") && i + 1 < args.length) project = Path.of(args[++i]);
+            else if (args[i].equals("--skeleton") && i + 1 < args.length) skeleton = Path.of(args[++i]);
+            else {
+                err.println("usage: HonestyCheck --project PROJECT/target/grading/results.json --skeleton SKELETON/target/grading/results.json");
+                return 2;
+            }
+        }
+        if (project == null || skeleton == null) return run(new String[] {"--help"}, out, err);
+        Verdict verdict;
+        try {
+            GradescopeResults full = GradescopeResults.read(project);
+            GradescopeResults student;
+            try {
+                student = GradescopeResults.read(skeleton);
+            } catch (BadInputException e) {
+                err.println("honesty: FAILED: the skeleton did not compile or its tests did not start: " + e.getMessage());
+                return 1;
+            }
+            verdict = check(full, student);
+        } catch (BadInputException e) {
+            err.println("honesty: error: " + e.getMessage());
+            return 2;
+        }
+        for (String s : verdict.summary()) out.println("honesty: " + s);
+        if (verdict.honest()) {
+            out.println("honesty: passed: full marks on the project, and every graded test scores 0 on the skeleton");
+            return 0;
+        }
+        err.println("honesty: FAILED:");
+        for (String p : verdict.problems()) err.println("  " + p);
+        return 1;
+    }
+
+    public static void main(String[] args) {
+        System.exit(run(args, System.out, System.err));
+    }
+}
