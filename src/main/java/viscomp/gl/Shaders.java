@@ -7,10 +7,12 @@ import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 import viscomp.BadInputException;
+import viscomp.grading.Stubs;
 
 /**
  * Loads a lab's GLSL from {@code shaders/<lab>/<name>.vert} and {@code .frag} (class path, or a folder
@@ -47,8 +49,20 @@ public final class Shaders {
         return link(gl, vertPath + " + " + fragPath, vert, frag);
     }
 
-    /** Reads a shader source from the override folder or the class path. */
+    /**
+     * Reads a shader source from the override folder or the class path. A source with a GLSL stub still in
+     * it (a code line ending in {@code // Lab N (lab) step K: ...}) is a step not written yet: that throws
+     * the stub's {@code UnsupportedOperationException}, so a snapshot or test fails on it with the step's
+     * message and a demo shows its placeholder.
+     */
     public static String read(String path) {
+        String source = readSource(path);
+        Optional<String> stub = Stubs.glslStub(path, source);
+        if (stub.isPresent()) throw new UnsupportedOperationException(stub.get());
+        return source;
+    }
+
+    private static String readSource(String path) {
         Path dir = overrideDir;
         if (dir != null) {
             Path file = dir.resolve(path.substring("shaders/".length()));

@@ -1,9 +1,14 @@
 package viscomp.gl;
 
+import com.jogamp.opengl.GL3;
+
 import java.awt.image.BufferedImage;
 import java.time.Duration;
 
-/** Renders one frame of a lab offscreen, on a {@link GlThread}, and reads it back. */
+/**
+ * Renders one frame of a lab offscreen, on a {@link GlThread}, and reads it back. A lab step that throws
+ * (a stub a student has not written yet) fails the snapshot: only demos show a placeholder.
+ */
 public final class Snapshots {
     private Snapshots() {}
 
@@ -18,20 +23,47 @@ public final class Snapshots {
             try {
                 lab.setErrorChecks(true);
                 lab.selectMode(mode);
-                lab.init(g);
+                try {
+                    lab.init(g);
+                } catch (RuntimeException e) {
+                    throw releasedAfter(g, lab, e);
+                } catch (Error e) {
+                    throw releasedAfter(g, lab, e);
+                }
+                BufferedImage image;
                 try {
                     for (int i = 0; i < frames; i++) {
                         lab.display(g, new Frame(width, height, target.framebuffer(), 0.0, i));
                     }
                     g.glFinish();
-                    return target.read(g);
-                } finally {
-                    lab.dispose(g);
+                    image = target.read(g);
+                } catch (RuntimeException e) {
+                    throw releasedAfter(g, lab, e);
+                } catch (Error e) {
+                    throw releasedAfter(g, lab, e);
                 }
+                lab.dispose(g);
+                return image;
             } finally {
                 target.delete(g);
             }
         }, timeout);
+    }
+
+    /**
+     * Releases a lab whose init or render failed half-way (a stub not written yet, bad input), so the next
+     * test on this context starts clean, and returns the failure to throw. The failure stays the one
+     * reported: a failure of the release is only attached to it.
+     */
+    private static <T extends Throwable> T releasedAfter(GL3 g, GlLab lab, T failure) {
+        GlCheck.drain(g); // errors of the step that stopped half-way belong to it, not to the release
+        try {
+            lab.dispose(g);
+        } catch (RuntimeException | Error suppressed) {
+            failure.addSuppressed(suppressed);
+        }
+        GlCheck.drain(g);
+        return failure;
     }
 
     public static BufferedImage render(GlThread gl, GlLab lab, int mode, int width, int height) {

@@ -21,7 +21,8 @@ import java.util.function.Consumer;
 /**
  * Runs a lab live in a NEWT window with an animator: the instructor's demo. The keys are the same in
  * every lab: Space or Right = next mode, Left = previous, 1-9 = mode by number, P = save a screenshot,
- * H = print the keys, Esc = quit; then the lab's own keys.
+ * H = print the keys, Esc = quit; then the lab's own keys. A lab step that is still a stub shows a
+ * magenta placeholder with the stub's message in the title ({@link StubPlaceholder}) instead of a crash.
  */
 public final class WindowRunner {
     private final GlLab lab;
@@ -58,6 +59,7 @@ public final class WindowRunner {
         Animator animator = new Animator(window);
         long start = System.nanoTime();
         final boolean[] screenshotRequested = {false};
+        StubPlaceholder placeholder = new StubPlaceholder(out);
 
         window.addGLEventListener(new GLEventListener() {
             long frames;
@@ -65,8 +67,8 @@ public final class WindowRunner {
             @Override
             public void init(GLAutoDrawable drawable) {
                 lab.setErrorChecks(debug);
-                lab.init(drawable.getGL().getGL3());
-                updateTitle(window);
+                placeholder.init(lab, drawable.getGL().getGL3());
+                updateTitle(window, placeholder);
             }
 
             @Override
@@ -75,7 +77,9 @@ public final class WindowRunner {
                 int w = drawable.getSurfaceWidth();
                 int h = drawable.getSurfaceHeight();
                 double t = (System.nanoTime() - start) / 1e9;
-                lab.display(gl, new Frame(w, h, gl.getDefaultDrawFramebuffer(), t, frames++));
+                boolean stubBefore = placeholder.message().isPresent();
+                placeholder.display(lab, gl, new Frame(w, h, gl.getDefaultDrawFramebuffer(), t, frames++));
+                if (placeholder.message().isPresent() != stubBefore) updateTitle(window, placeholder);
                 if (screenshotRequested[0]) {
                     screenshotRequested[0] = false;
                     gl.glBindFramebuffer(GL3.GL_READ_FRAMEBUFFER, gl.getDefaultReadFramebuffer());
@@ -89,7 +93,7 @@ public final class WindowRunner {
 
             @Override
             public void dispose(GLAutoDrawable drawable) {
-                lab.dispose(drawable.getGL().getGL3());
+                placeholder.dispose(lab, drawable.getGL().getGL3());
             }
         });
 
@@ -102,11 +106,11 @@ public final class WindowRunner {
                 if (code == KeyEvent.VK_ESCAPE) {
                     new Thread(window::destroy, "viscomp-close").start();
                 } else if (code == KeyEvent.VK_SPACE || code == KeyEvent.VK_RIGHT) {
-                    onGlThread(window, () -> lab.selectMode(lab.modeIndex() + 1));
+                    onGlThread(window, placeholder, () -> lab.selectMode(lab.modeIndex() + 1));
                 } else if (code == KeyEvent.VK_LEFT) {
-                    onGlThread(window, () -> lab.selectMode(lab.modeIndex() - 1));
+                    onGlThread(window, placeholder, () -> lab.selectMode(lab.modeIndex() - 1));
                 } else if (c >= '1' && c <= '9' && c - '1' < lab.modes().size()) {
-                    onGlThread(window, () -> lab.selectMode(c - '1'));
+                    onGlThread(window, placeholder, () -> lab.selectMode(c - '1'));
                 } else if (c == 'p') {
                     screenshotRequested[0] = true;
                 } else if (c == 'h') {
@@ -114,7 +118,7 @@ public final class WindowRunner {
                 } else {
                     for (LabKey key : lab.keys()) {
                         if (Character.toLowerCase(key.key()) == c) {
-                            onGlThread(window, key.action());
+                            onGlThread(window, placeholder, key.action());
                             out.println(lab.name() + ": " + key.description());
                         }
                     }
@@ -136,18 +140,20 @@ public final class WindowRunner {
         animator.stop();
     }
 
-    private void onGlThread(GLWindow window, Runnable action) {
+    private void onGlThread(GLWindow window, StubPlaceholder placeholder, Runnable action) {
         window.invoke(false, drawable -> {
             action.run();
-            updateTitle(window);
+            placeholder.modeChanged();
+            updateTitle(window, placeholder);
             return true;
         });
     }
 
-    private void updateTitle(GLWindow window) {
+    private void updateTitle(GLWindow window, StubPlaceholder placeholder) {
         LabMode m = lab.mode();
+        String what = placeholder.message().map(stub -> "NOT DONE YET: " + stub).orElse(m.description());
         window.setTitle("viscomp " + lab.name() + " - " + m.id() + " (" + (lab.modeIndex() + 1) + "/"
-                + lab.modes().size() + "): " + m.description());
+                + lab.modes().size() + "): " + what);
     }
 
     private void printKeys() {
