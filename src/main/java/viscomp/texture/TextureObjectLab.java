@@ -102,6 +102,20 @@ public final class TextureObjectLab extends GlLab {
         topRowFirst = image.topRowFirst();
 
         // Step 1: create a texture object and specify a texture for that object
+        createTextureObject(gl, image);
+        counters.increment(Counters.TEXTURE_UPLOADS);
+
+        // Step 2: indicate how the texture is to be applied to each pixel
+        applyParameters(gl, (Mode) mode());
+
+        // Step 3: enable texture mapping. glEnable(GL_TEXTURE_2D) is fixed-function state: in a core
+        // profile it is GL_INVALID_ENUM, and the sampler in the fragment shader does the job instead.
+    }
+
+    /** Step 1: a texture object named in texids[0], bound, with the image as its level 0 (the slide's example code). */
+    private void createTextureObject(GL3 gl, TextureImage image) {
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Lab 2 (texture-object) step 1: generate a texture object into texids[0], bind it, and give it the image with glTexImage2D");
         gl.glGenTextures(1, texids, 0);
         gl.glBindTexture(GL_TEXTURE_2D, texids[0]);
         // GL assumes each row starts on a 4-byte boundary; our rows are 3 * width bytes, packed.
@@ -110,22 +124,20 @@ public final class TextureObjectLab extends GlLab {
                 texWidth, texHeight, 0, GL3.GL_BGR,
                 GL_UNSIGNED_BYTE, image.bgr());
         gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4); // back to GL's default for whoever uploads next
-        counters.increment(Counters.TEXTURE_UPLOADS);
-
-        // Step 2: indicate how the texture is to be applied to each pixel
-        applyFilter(gl, (Mode) mode());
-        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-
-        // Step 3: enable texture mapping. glEnable(GL_TEXTURE_2D) is fixed-function state: in a core
-        // profile it is GL_INVALID_ENUM, and the sampler in the fragment shader does the job instead.
+        // END SOLUTION
     }
 
-    private void applyFilter(GL3 gl, Mode mode) {
+    /** Step 2: the bound texture's parameters: the mode's filter, clamped to the edge. Again when the mode changes. */
+    private void applyParameters(GL3 gl, Mode mode) {
+        filterInTexture = mode;
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Lab 2 (texture-object) step 2: set the min and mag filters to the mode's (GL_NEAREST or GL_LINEAR) and both wrap modes to GL_CLAMP_TO_EDGE with glTexParameteri");
         int filter = mode == Mode.NEAREST ? GL_NEAREST : GL_LINEAR;
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-        filterInTexture = mode;
+        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        // END SOLUTION
     }
 
     @Override
@@ -134,10 +146,7 @@ public final class TextureObjectLab extends GlLab {
         float a = texWidth / (float) texHeight;
         float[] position = {-a, -1, 0, 1, a, -1, 0, 1, a, 1, 0, 1, -a, 1, 0, 1};
         float[] colour = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
-        // t = 0 is the first row uploaded: if that is the image's top row, the top corners get t = 0.
-        float tTop = topRowFirst ? 0 : 1;
-        float tBottom = 1 - tTop;
-        float[] texCoord = {0, tBottom, 1, tBottom, 1, tTop, 0, tTop};
+        float[] texCoord = cornerTexCoords(topRowFirst);
         int pBytes = position.length * Float.BYTES, cBytes = colour.length * Float.BYTES, tBytes = texCoord.length * Float.BYTES;
         gl.glGenBuffers(1, buffers, 0);
         gl.glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
@@ -145,6 +154,17 @@ public final class TextureObjectLab extends GlLab {
         gl.glBufferSubData(GL_ARRAY_BUFFER, 0, pBytes, FloatBuffer.wrap(position));
         gl.glBufferSubData(GL_ARRAY_BUFFER, pBytes, cBytes, FloatBuffer.wrap(colour));
         gl.glBufferSubData(GL_ARRAY_BUFFER, pBytes + cBytes, tBytes, FloatBuffer.wrap(texCoord));
+    }
+
+    /** Step 4: each corner's (s, t), corners bottom-left, bottom-right, top-right, top-left. */
+    private static float[] cornerTexCoords(boolean topRowFirst) {
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Lab 2 (texture-object) step 4: give each corner its texture coordinate (s, t); t = 0 is the first row glTexImage2D read");
+        // t = 0 is the first row uploaded: if that is the image's top row, the top corners get t = 0.
+        float tTop = topRowFirst ? 0 : 1;
+        float tBottom = 1 - tTop;
+        return new float[] {0, tBottom, 1, tBottom, 1, tTop, 0, tTop};
+        // END SOLUTION
     }
 
     @Override
@@ -178,7 +198,7 @@ public final class TextureObjectLab extends GlLab {
         gl.glUseProgram(program);
         gl.glActiveTexture(GL_TEXTURE0);
         gl.glBindTexture(GL_TEXTURE_2D, texids[0]);
-        if (mode() != filterInTexture) applyFilter(gl, (Mode) mode()); // parameters change only with the mode
+        if (mode() != filterInTexture) applyParameters(gl, (Mode) mode()); // parameters change only with the mode
 
         float a = texWidth / (float) texHeight;
         float va = frame.aspect();

@@ -97,20 +97,38 @@ public final class TexturedQuadLab extends GlLab {
 
     @Override
     protected void initTextures(GL3 gl) {
-        // Step 1: create a texture object using TextureIO (false: no MIP maps; see the lab sheet for the trap with true)
+        // Step 1: create a texture object using TextureIO
         try {
-            texture = TextureIO.newTexture(textureFile, false);
+            texture = createTexture(textureFile);
+        } catch (UnsupportedOperationException notWrittenYet) {
+            throw notWrittenYet; // a step still to write is not a bad image
         } catch (IOException | RuntimeException ex) {
             throw new BadInputException(textureFile.toPath(), "cannot read the image: " + ex.getMessage(), ex);
         }
         counters.increment(Counters.TEXTURE_UPLOADS);
 
         // Step 2: indicate how the texture is to be applied to each pixel
+        setTextureParameters(gl, texture);
+        aspect = texture.getImageWidth() / (float) texture.getImageHeight();
+    }
+
+    /** Step 1: a texture object from the image file (false: no MIP maps; the lab sheet has the trap with true). */
+    private static Texture createTexture(File file) throws IOException {
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Lab 1 (textured-quad) step 1: create the texture object from the file with TextureIO, without MIP maps");
+        return TextureIO.newTexture(file, false);
+        // END SOLUTION
+    }
+
+    /** Step 2: how the texture is applied to each pixel: linear filters, clamped to the edge. */
+    private static void setTextureParameters(GL3 gl, Texture texture) {
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Lab 1 (textured-quad) step 2: set the texture's min and mag filters (GL_LINEAR) and both wrap modes (GL_CLAMP_TO_EDGE) with texture.setTexParameteri");
         texture.setTexParameteri(gl, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         texture.setTexParameteri(gl, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         texture.setTexParameteri(gl, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         texture.setTexParameteri(gl, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        aspect = texture.getImageWidth() / (float) texture.getImageHeight();
+        // END SOLUTION
     }
 
     @Override
@@ -123,14 +141,7 @@ public final class TexturedQuadLab extends GlLab {
              aspect,  1, 0, 1,
             -aspect,  1, 0, 1,
         };
-        // Texture.getImageTexCoords() knows whether the loader stored the image top row first or last.
-        TextureCoords tc = texture.getImageTexCoords();
-        float[] texCoord = {
-            tc.left(),  tc.bottom(),
-            tc.right(), tc.bottom(),
-            tc.right(), tc.top(),
-            tc.left(),  tc.top(),
-        };
+        float[] texCoord = cornerTexCoords(texture);
 
         // Set texture coordinates
         FloatBuffer vertices = FloatBuffer.wrap(position);
@@ -143,6 +154,21 @@ public final class TexturedQuadLab extends GlLab {
         gl.glBufferSubData(GL_ARRAY_BUFFER, POSITION_BYTES, COLOUR_BYTES, colours);
         gl.glBufferSubData(GL_ARRAY_BUFFER, POSITION_BYTES + COLOUR_BYTES, TEXCOORD_BYTES, textures);
         coloursInBuffer = (Mode) mode();
+    }
+
+    /** Step 3: each corner's texture coordinate (s, t), in the corners' order, from the texture itself. */
+    private static float[] cornerTexCoords(Texture texture) {
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Lab 1 (textured-quad) step 3: give each corner its texture coordinate (s, t) from texture.getImageTexCoords()");
+        // Texture.getImageTexCoords() knows whether the loader stored the image top row first or last.
+        TextureCoords tc = texture.getImageTexCoords();
+        return new float[] {
+            tc.left(),  tc.bottom(),
+            tc.right(), tc.bottom(),
+            tc.right(), tc.top(),
+            tc.left(),  tc.top(),
+        };
+        // END SOLUTION
     }
 
     @Override
@@ -161,9 +187,12 @@ public final class TexturedQuadLab extends GlLab {
         gl.glVertexAttribPointer(vColour, 3, GL_FLOAT, false, 0, POSITION_BYTES);
 
         // Send texture coordinates to vertex shader
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Lab 1 (textured-quad) step 3: send the texture coordinates in the buffer to the vertex shader's vTexCoord attribute");
         int vTexCoord = gl.glGetAttribLocation(program, "vTexCoord");
         gl.glEnableVertexAttribArray(vTexCoord);
         gl.glVertexAttribPointer(vTexCoord, 2, GL_FLOAT, false, 0, POSITION_BYTES + COLOUR_BYTES);
+        // END SOLUTION
     }
 
     @Override

@@ -15,6 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
 import viscomp.gl.GlExtension;
 import viscomp.gl.GlThread;
 import viscomp.gl.Snapshots;
+import viscomp.grading.Graded;
 import viscomp.testing.Images;
 
 @ExtendWith(GlExtension.class)
@@ -30,6 +31,8 @@ class TextureObjectLabTest {
     }
 
     @Test
+    @Graded(lab = "texture-object", points = 2, hint = "Step 1: glTexImage2D reads every row from a 4-byte boundary"
+            + " unless GL_UNPACK_ALIGNMENT says otherwise")
     void rowsWhoseLengthIsNotAMultipleOfFourAreNotSheared(GlThread gl) {
         // 101 texels a row = 303 bytes: with GL's default GL_UNPACK_ALIGNMENT of 4 each row would start
         // one byte late, shearing the image and shifting the colours.
@@ -40,6 +43,8 @@ class TextureObjectLabTest {
     }
 
     @Test
+    @Graded(lab = "texture-object", points = 2, hint = "Step 4: t = 0 is the first row glTexImage2D read: which corners"
+            + " get it depends on the row order Step 0 delivered")
     void bothRowOrdersOfStepZeroAreDrawnUpright(GlThread gl) {
         BufferedImage grid = TextureGenerator.uvGrid(96, 64, 3, 2, true);
         File png = Images.write(grid, dir.resolve("grid.png"), "png");
@@ -61,6 +66,8 @@ class TextureObjectLabTest {
     }
 
     @Test
+    @Graded(lab = "texture-object", points = 2, hint = "Step 2: the mode's filter (GL_NEAREST or GL_LINEAR) for both"
+            + " GL_TEXTURE_MIN_FILTER and GL_TEXTURE_MAG_FILTER")
     void nearestShowsWholeTexelsWhereLinearBlendsThem(GlThread gl) {
         // A 2x2 checkerboard magnified 32 times: NEAREST gives two colours only, LINEAR a ramp between them.
         File png = Images.write(TextureGenerator.checkerboard(2, 2, 2, 0xffffff, 0x000000), dir.resolve("c.png"), "png");

@@ -1,8 +1,11 @@
 package viscomp.texture;
 
+import static com.jogamp.opengl.GL.*;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static viscomp.testing.Images.assertPixel;
 import static viscomp.testing.Images.assertSimilar;
+
+import com.jogamp.opengl.GL3;
 
 import java.awt.image.BufferedImage;
 import java.io.File;
@@ -16,6 +19,7 @@ import viscomp.gl.Counters;
 import viscomp.gl.GlExtension;
 import viscomp.gl.GlThread;
 import viscomp.gl.Snapshots;
+import viscomp.grading.Graded;
 import viscomp.testing.Images;
 
 @ExtendWith(GlExtension.class)
@@ -33,6 +37,8 @@ class TexturedQuadLabTest {
     }
 
     @Test
+    @Graded(lab = "textured-quad", points = 2, hint = "Step 3: send the texture coordinates to vTexCoord: two floats a vertex,"
+            + " at the offset where the buffer holds them")
     void snapshotOfAPngShowsEveryTexelWhereTheQuadPutsIt(GlThread gl) {
         File png = Images.write(GRID, dir.resolve("grid.png"), "png");
         BufferedImage image = snapshot(gl, png, TexturedQuadLab.Mode.TEXTURE);
@@ -41,6 +47,7 @@ class TexturedQuadLabTest {
     }
 
     @Test
+    @Graded(lab = "textured-quad", points = 1, hint = "Step 1: create the texture object from the file with TextureIO")
     void texelAtTheQuadsCentreAppearsAtTheScreensCentre(GlThread gl) {
         File png = Images.write(GRID, dir.resolve("grid.png"), "png");
         BufferedImage image = snapshot(gl, png, TexturedQuadLab.Mode.TEXTURE);
@@ -48,6 +55,8 @@ class TexturedQuadLabTest {
     }
 
     @Test
+    @Graded(lab = "textured-quad", points = 2, hint = "Step 3: each corner's (s, t) comes from texture.getImageTexCoords(),"
+            + " which knows which row the loader stored first")
     void imageTopLeftAppearsTopLeftForPngJpegAndBmp(GlThread gl) {
         // JPEG and PNG load GL-oriented in TextureIO; BMP goes through ImageIO and comes flipped, which
         // getImageTexCoords() compensates for. All three must be upright on screen.
@@ -60,6 +69,52 @@ class TexturedQuadLabTest {
             assertPixel(image, SIZE - 16, 16, TextureGenerator.uvCellColour(4, 0, 5, 5), tolerance, format + " top-right cell");
             assertPixel(image, 16, SIZE - 16, TextureGenerator.uvCellColour(0, 4, 5, 5), tolerance, format + " bottom-left cell");
         }
+    }
+
+    @Test
+    @Graded(lab = "textured-quad", points = 1, hint = "Step 2: GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S"
+            + " and GL_TEXTURE_WRAP_T, set with texture.setTexParameteri")
+    void theTextureFiltersLinearlyAndIsClampedToItsEdges(GlThread gl) {
+        TexturedQuadLab lab = new TexturedQuadLab();
+        lab.setTextureFile(Images.write(GRID, dir.resolve("grid.png"), "png"));
+        int[] seen = gl.call(g -> {
+            lab.init(g);
+            try {
+                lab.texture().bind(g);
+                int[] values = new int[PARAMETERS.length];
+                for (int i = 0; i < PARAMETERS.length; i++) g.glGetTexParameteriv(GL_TEXTURE_2D, PARAMETERS[i], values, i);
+                return values;
+            } finally {
+                lab.dispose(g);
+            }
+        });
+        int[] expected = {GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE};
+        for (int i = 0; i < PARAMETERS.length; i++) {
+            assertEquals(glName(expected[i]), glName(seen[i]), glName(PARAMETERS[i]) + " of the lab's texture after initTextures");
+        }
+    }
+
+    static final int[] PARAMETERS = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T};
+
+    /** The GL name of a texture parameter or value, so a failure reads "GL_LINEAR" rather than 9729. */
+    static String glName(int value) {
+        return switch (value) {
+            case GL_TEXTURE_MIN_FILTER -> "GL_TEXTURE_MIN_FILTER";
+            case GL_TEXTURE_MAG_FILTER -> "GL_TEXTURE_MAG_FILTER";
+            case GL_TEXTURE_WRAP_S -> "GL_TEXTURE_WRAP_S";
+            case GL_TEXTURE_WRAP_T -> "GL_TEXTURE_WRAP_T";
+            case GL_NEAREST -> "GL_NEAREST";
+            case GL_LINEAR -> "GL_LINEAR";
+            case GL_NEAREST_MIPMAP_NEAREST -> "GL_NEAREST_MIPMAP_NEAREST";
+            case GL_LINEAR_MIPMAP_NEAREST -> "GL_LINEAR_MIPMAP_NEAREST";
+            case GL_NEAREST_MIPMAP_LINEAR -> "GL_NEAREST_MIPMAP_LINEAR";
+            case GL_LINEAR_MIPMAP_LINEAR -> "GL_LINEAR_MIPMAP_LINEAR";
+            case GL_REPEAT -> "GL_REPEAT";
+            case GL_MIRRORED_REPEAT -> "GL_MIRRORED_REPEAT";
+            case GL_CLAMP_TO_EDGE -> "GL_CLAMP_TO_EDGE";
+            case GL3.GL_CLAMP_TO_BORDER -> "GL_CLAMP_TO_BORDER";
+            default -> "0x" + Integer.toHexString(value);
+        };
     }
 
     @Test
