@@ -7,7 +7,6 @@ import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
@@ -51,14 +50,13 @@ public final class Shaders {
 
     /**
      * Reads a shader source from the override folder or the class path. A source with a GLSL stub still in
-     * it (a code line ending in {@code // Lab N (lab) step K: ...}) is a step not written yet: that throws
-     * the stub's {@code UnsupportedOperationException}, so a snapshot or test fails on it with the step's
-     * message and a demo shows its placeholder.
+     * it (a line whose comment says "Lab N (lab) step K: ...", as the skeleton's placeholders do) is
+     * reported to {@link Stubs#reached}: the shader still compiles and paints its placeholder, and a test
+     * that fails on it says which step is not done yet.
      */
     public static String read(String path) {
         String source = readSource(path);
-        Optional<String> stub = Stubs.glslStub(path, source);
-        if (stub.isPresent()) throw new UnsupportedOperationException(stub.get());
+        Stubs.glslStub(path, source).ifPresent(Stubs::reached);
         return source;
     }
 

@@ -14,7 +14,8 @@ import viscomp.grading.Stubs;
  * title and on the console, instead of a crash. Snapshots and tests do not use it: there a stub fails loudly.
  *
  * <p>A stub met while initialising stays until the demo is restarted; one met while drawing belongs to the
- * mode, so the next mode is tried again.
+ * mode, so the next mode is tried again. A GLSL stub paints its own placeholder: the lab runs, and the
+ * title and console say which step the shader still needs.
  */
 public final class StubPlaceholder {
     /** The placeholder colour: nothing a lab draws on purpose. */
@@ -23,6 +24,7 @@ public final class StubPlaceholder {
     private final PrintStream out;
     private String initStub;
     private String renderStub;
+    private String shaderStub;
 
     public StubPlaceholder(PrintStream out) {
         this.out = out;
@@ -30,8 +32,11 @@ public final class StubPlaceholder {
 
     /** {@link GlLab#init}, or the placeholder if a step is a stub. Any other failure is thrown as before. */
     public void init(GlLab lab, GL3 gl) {
+        Stubs.clearReached();
         try {
             lab.init(gl);
+            shaderStub = Stubs.reached().stream().findFirst().orElse(null);
+            if (shaderStub != null) out.println(lab.name() + ": NOT DONE YET: " + shaderStub);
         } catch (RuntimeException e) {
             initStub = stubOrRethrow(e);
             GlCheck.drain(gl); // the step stopped half-way: its GL errors say nothing
@@ -70,9 +75,14 @@ public final class StubPlaceholder {
         }
     }
 
-    /** The stub being shown, if any. */
+    /** The stub that stops the lab (the window is magenta), if any. */
     public Optional<String> message() {
         return Optional.ofNullable(initStub != null ? initStub : renderStub);
+    }
+
+    /** What the title says is not done yet: a stub that stops the lab, or a shader's placeholder. */
+    public Optional<String> notDoneYet() {
+        return message().or(() -> Optional.ofNullable(shaderStub));
     }
 
     private static String stubOrRethrow(RuntimeException e) {

@@ -151,7 +151,7 @@ public final class WindowRunner {
 
     private void updateTitle(GLWindow window, StubPlaceholder placeholder) {
         LabMode m = lab.mode();
-        String what = placeholder.message().map(stub -> "NOT DONE YET: " + stub).orElse(m.description());
+        String what = placeholder.notDoneYet().map(stub -> "NOT DONE YET: " + stub).orElse(m.description());
         window.setTitle("viscomp " + lab.name() + " - " + m.id() + " (" + (lab.modeIndex() + 1) + "/"
                 + lab.modes().size() + "): " + what);
     }

@@ -11,30 +11,39 @@ public final class GradedTestFailure extends AssertionFailedError {
     private static final long serialVersionUID = 1L;
     private final transient Throwable original;
     private final String stub;
+    private final String withoutHint;
 
-    private GradedTestFailure(String message, Object expected, Object actual, Throwable cause, Throwable original, String stub) {
+    private GradedTestFailure(String message, Object expected, Object actual, Throwable cause, Throwable original, String stub, String withoutHint) {
         super(message, expected, actual, cause);
         this.original = original;
         this.stub = stub;
+        this.withoutHint = withoutHint;
     }
 
-    private GradedTestFailure(String message, Throwable cause, Throwable original, String stub) {
+    private GradedTestFailure(String message, Throwable cause, Throwable original, String stub, String withoutHint) {
         super(message, cause);
         this.original = original;
         this.stub = stub;
+        this.withoutHint = withoutHint;
     }
 
-    static GradedTestFailure of(Graded graded, Throwable original, String stub) {
-        String base = stub != null ? GradingExtension.NOT_DONE_YET + stub : describe(original);
+    /**
+     * @param stub        the stub the test ran into, or null
+     * @param placeholder whether that stub is a placeholder met on the way (a GLSL stub), not the exception
+     *                    itself: then the failure's own message is kept beside it
+     */
+    static GradedTestFailure of(Graded graded, Throwable original, String stub, boolean placeholder) {
+        String base = stub == null ? describe(original)
+                : GradingExtension.NOT_DONE_YET + stub + (placeholder ? "\n" + describe(original) : "");
         String message = base + "\n    [graded: " + graded.lab() + ", " + PointsTable.pointsWord(graded.points()) + "]"
                 + (graded.hint().isBlank() ? "" : " hint: " + graded.hint());
         GradedTestFailure failure;
         if (original instanceof AssertionFailedError a && a.isExpectedDefined() && a.isActualDefined()) {
-            failure = new GradedTestFailure(message, a.getExpected().getValue(), a.getActual().getValue(), a.getCause(), original, stub);
+            failure = new GradedTestFailure(message, a.getExpected().getValue(), a.getActual().getValue(), a.getCause(), original, stub, base);
         } else if (original instanceof AssertionError) {
-            failure = new GradedTestFailure(message, original.getCause(), original, stub);
+            failure = new GradedTestFailure(message, original.getCause(), original, stub, base);
         } else {
-            failure = new GradedTestFailure(message, original, original, stub); // an error: keep it as the cause
+            failure = new GradedTestFailure(message, original, original, stub, base); // an error: keep it as the cause
         }
         if (original instanceof AssertionError) failure.setStackTrace(original.getStackTrace());
         for (Throwable s : original.getSuppressed()) failure.addSuppressed(s);
@@ -55,5 +64,10 @@ public final class GradedTestFailure extends AssertionFailedError {
     /** The stub message if the test ran into a stub, else null. */
     public String stub() {
         return stub;
+    }
+
+    /** The message without the lab, points and hint: "not done yet: ..." for a stub, else the failure's. */
+    public String messageWithoutHint() {
+        return withoutHint;
     }
 }

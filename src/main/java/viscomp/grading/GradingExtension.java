@@ -3,6 +3,7 @@ package viscomp.grading;
 import java.lang.reflect.Method;
 import java.util.Optional;
 
+import org.junit.jupiter.api.extension.BeforeEachCallback;
 import org.junit.jupiter.api.extension.DynamicTestInvocationContext;
 import org.junit.jupiter.api.extension.ExtensionContext;
 import org.junit.jupiter.api.extension.InvocationInterceptor;
@@ -17,14 +18,22 @@ import org.opentest4j.TestAbortedException;
  *       console says which lab step to look at, not only what went wrong;</li>
  *   <li>a test that is not graded and runs into a stub ("Lab N (lab) step K: ...") is reported as
  *       skipped with the stub's message: in the student skeleton only graded tests fail, not every test
- *       that happens to need an unwritten step.</li>
+ *       that happens to need an unwritten step. Running into one means: the stub's exception (in the
+ *       failure, its causes, or quoted in its message), or, for a test that fails, a placeholder met
+ *       during the test ({@link Stubs#reached}: a shader with a GLSL stub).</li>
  * </ul>
  * In the full project no stub is ever reached, and CI fails if a test is skipped for one.
  */
-public final class GradingExtension implements InvocationInterceptor {
+public final class GradingExtension implements InvocationInterceptor, BeforeEachCallback {
 
     /** The phrase a skipped-for-a-stub test's message starts with (CI looks for it on the full project). */
     public static final String NOT_DONE_YET = "not done yet: ";
+
+    /** Before the test's own @BeforeEach methods: placeholders met by earlier tests are not this test's. */
+    @Override
+    public void beforeEach(ExtensionContext context) {
+        Stubs.clearReached();
+    }
 
     @Override
     public void interceptTestMethod(Invocation<Void> invocation, ReflectiveInvocationContext<Method> invocationContext,
@@ -51,6 +60,7 @@ public final class GradingExtension implements InvocationInterceptor {
     @Override
     public void interceptDynamicTest(Invocation<Void> invocation, DynamicTestInvocationContext invocationContext,
                                      ExtensionContext extensionContext) throws Throwable {
+        Stubs.clearReached(); // dynamic tests have no beforeEach of their own
         proceed(invocation, extensionContext);
     }
 
@@ -65,8 +75,9 @@ public final class GradingExtension implements InvocationInterceptor {
     private static Throwable translate(Throwable thrown, ExtensionContext context) {
         if (thrown instanceof TestAbortedException || thrown instanceof GradedTestFailure) return thrown;
         Optional<Graded> graded = graded(context);
-        Optional<String> stub = Stubs.stubMessage(thrown);
-        if (graded.isPresent()) return GradedTestFailure.of(graded.get(), thrown, stub.orElse(null));
+        Optional<String> thrownStub = Stubs.stubMessage(thrown);
+        Optional<String> stub = thrownStub.or(() -> Stubs.reached().stream().findFirst());
+        if (graded.isPresent()) return GradedTestFailure.of(graded.get(), thrown, stub.orElse(null), thrownStub.isEmpty());
         if (stub.isPresent()) {
             return new TestAbortedException(NOT_DONE_YET + stub.get() + " (this test runs once that step is written)", thrown);
         }

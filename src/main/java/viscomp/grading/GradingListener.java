@@ -253,10 +253,11 @@ public final class GradingListener implements TestExecutionListener {
             default:
                 break;
         }
-        Throwable t = unwrap(result.getThrowable().orElse(null));
+        Throwable thrown = result.getThrowable().orElse(null);
+        Throwable t = unwrap(thrown);
         if (t == null) return Outcome.ERRORED;
         if (isTimeout(t)) return Outcome.TIMED_OUT;
-        if (Stubs.stubMessage(t).isPresent()) return Outcome.NOT_DONE;
+        if (Stubs.stubMessage(t).isPresent() || thrown instanceof GradedTestFailure g && g.stub() != null) return Outcome.NOT_DONE;
         return t instanceof AssertionError ? Outcome.FAILED : Outcome.ERRORED;
     }
 
@@ -277,9 +278,13 @@ public final class GradingListener implements TestExecutionListener {
     private static String message(Throwable thrown) {
         Throwable t = unwrap(thrown);
         if (t == null) return "(no exception)";
-        Optional<String> stub = Stubs.stubMessage(t);
-        if (stub.isPresent()) return stub.get();
-        String m = GradedTestFailure.describe(t);
+        String m;
+        if (thrown instanceof GradedTestFailure g && g.stub() != null) {
+            m = g.messageWithoutHint().substring(GradingExtension.NOT_DONE_YET.length());
+        } else {
+            Optional<String> stub = Stubs.stubMessage(t);
+            m = stub.orElseGet(() -> GradedTestFailure.describe(t));
+        }
         return m.length() > MAX_MESSAGE ? m.substring(0, MAX_MESSAGE) + " [...]" : m;
     }
 

@@ -1,18 +1,20 @@
 package viscomp.gl;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** A GLSL stub (a code line ending in "// Lab N (lab) step K: ...") is a step not written yet, as a Java stub is. */
+import viscomp.grading.Stubs;
+
+/** A GLSL stub (a line whose comment says "Lab N (lab) step K: ...") is reported as a step not written yet. */
 class ShaderStubTest {
     @TempDir
     Path dir;
@@ -29,11 +31,14 @@ class ShaderStubTest {
     }
 
     @Test
-    void aShaderWithAGlslStubThrowsTheStepsMessageNamingFileAndLine() throws IOException {
-        shader("#version 330 core\nout vec4 fColor;\nvoid main()\n{\n"
-                + "    fColor = vec4(1.0, 0.0, 1.0, 1.0); // Lab 9 (half-written) step 4: sample the texture\n}\n");
-        UnsupportedOperationException e = assertThrows(UnsupportedOperationException.class, () -> Shaders.read("shaders/half-written/quad.frag"));
-        assertEquals("Lab 9 (half-written) step 4: sample the texture (the placeholder in shaders/half-written/quad.frag, line 5)", e.getMessage());
+    void readingAShaderWithAGlslStubReportsTheStepNamingFileAndLine() throws IOException {
+        String skeleton = "#version 330 core\nout vec4 fColor;\nvoid main()\n{\n"
+                + "    fColor = vec4(1.0, 0.0, 1.0, 1.0); // magenta placeholder. Lab 9 (half-written) step 4: sample the texture\n}\n";
+        shader(skeleton);
+        Stubs.clearReached();
+        assertEquals(skeleton, Shaders.read("shaders/half-written/quad.frag"), "the placeholder still compiles and paints");
+        assertEquals(List.of("Lab 9 (half-written) step 4: sample the texture (the placeholder in shaders/half-written/quad.frag, line 5)"),
+                Stubs.reached());
     }
 
     @Test
@@ -44,14 +49,18 @@ class ShaderStubTest {
                 + "    fColor = vec4(0.5);\n"
                 + "    // END SOLUTION\n}\n";
         shader(solution);
+        Stubs.clearReached();
         assertEquals(solution, Shaders.read("shaders/half-written/quad.frag"));
+        assertEquals(List.of(), Stubs.reached(), "the solution is not a placeholder");
     }
 
     @Test
     void theLabsOwnShadersHaveNoStubLeft() {
+        Stubs.clearReached();
         for (String path : new String[] {"shaders/textured-quad/quad.vert", "shaders/textured-quad/quad.frag",
                 "shaders/texture-object/quad.vert", "shaders/texture-object/quad.frag"}) {
             assertTrue(Shaders.read(path).contains("void main"), path);
         }
+        assertEquals(List.of(), Stubs.reached());
     }
 }

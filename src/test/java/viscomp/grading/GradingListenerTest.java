@@ -106,6 +106,19 @@ class GradingListenerTest {
             throw new UnsupportedOperationException("Lab 9 (fixture-c) step 3: write the step");
         }
 
+        @Test
+        @Graded(lab = "fixture-c", points = 1, hint = "Step 5: the shader")
+        void failsOnAPlaceholder() {
+            Stubs.reached("Lab 9 (fixture-c) step 5: the shader's colour"); // as Shaders.read does for a GLSL stub
+            assertEquals("#808080", "#ff00ff", "the centre pixel");
+        }
+
+        @Test
+        void ungradedFailsOnAPlaceholder() {
+            Stubs.reached("Lab 9 (fixture-c) step 5: the shader's colour");
+            fail("the reference image differs");
+        }
+
         @ParameterizedTest
         @ValueSource(ints = {1, 2, 3})
         @Graded(lab = "fixture-c", points = 2)
@@ -242,7 +255,7 @@ class GradingListenerTest {
 
     @Test
     void everyGradedTestOfTheRunIsInTheFileAndNoUngradedOne() {
-        assertEquals(14, byName.size(), "graded tests: " + byName.keySet());
+        assertEquals(15, byName.size(), "graded tests: " + byName.keySet());
         assertFalse(byName.keySet().stream().anyMatch(n -> n.contains("ungraded")), byName.keySet().toString());
         assertEquals("fixture-a: GradingListenerTest.Fixture.passes", test("passes").get("name").asText());
     }
@@ -279,6 +292,10 @@ class GradingListenerTest {
         String stub = test("runsIntoAStub").get("output").asText();
         assertTrue(stub.startsWith("NOT DONE YET (0 of 2 points): Lab 9 (fixture-c) step 3: write the step"), stub);
         assertTrue(test("isDisabled").get("output").asText().contains("not this term"));
+        assertOutcome("failsOnAPlaceholder", "not-done", 0);
+        String placeholder = test("failsOnAPlaceholder").get("output").asText();
+        assertTrue(placeholder.startsWith("NOT DONE YET (0 of 1 point): Lab 9 (fixture-c) step 5: the shader's colour\n"
+                + "the centre pixel ==> expected: <#808080> but was: <#ff00ff>"), placeholder);
         assertTrue(test("neverRuns").get("output").asText().contains("the test class could not run: java.lang.IllegalStateException: no GL context"),
                 test("neverRuns").get("output").asText());
     }
@@ -309,7 +326,7 @@ class GradingListenerTest {
         assertTrue(self != null, "the running test is already listed: " + seenDuringRun);
         assertEquals(0.0, self.get("score").asDouble(), "a test starts at zero");
         assertEquals("not-run", self.get("extra_data").get("outcome").asText());
-        assertEquals(14, seenDuringRun.get("tests").size(), "every graded test of the plan is listed from the start");
+        assertEquals(15, seenDuringRun.get("tests").size(), "every graded test of the plan is listed from the start");
         assertOutcome("seesItselfUnfinishedInTheFile", "passed", 1);
     }
 
@@ -317,9 +334,9 @@ class GradingListenerTest {
     void theTotalAndTheTablePerLabAddUp() {
         // passes 2 + seesItself 1 + instructorOnly 1 + hasOnlyGoodCases 1
         assertEquals(5.0, results.get("score").asDouble());
-        assertEquals(19.0, results.get("extra_data").get("max_score").asDouble());
+        assertEquals(20.0, results.get("extra_data").get("max_score").asDouble());
         assertEquals(4.0, results.get("extra_data").get("labs").get("fixture-a").get("score").asDouble());
-        assertTrue(console.contains("[grading] 5 of 19 points"), console);
+        assertTrue(console.contains("[grading] 5 of 20 points"), console);
         assertTrue(console.matches("(?s).*fixture-a\\s+3 / 4\\s+4 / 5.*"), console);
         assertTrue(console.contains("graded tests that did not pass:") && console.contains("hint: Step 2: the answer"), console);
         assertTrue(results.get("output").asText().contains("fixture-c"), "the table is the submission's output too");
@@ -328,7 +345,9 @@ class GradingListenerTest {
     @Test
     void aTestThatIsNotGradedIsSkippedWhenItRunsIntoAStubAndFailsOtherwise() {
         assertEquals(TestExecutionResult.Status.ABORTED, ungraded.get("ungradedRunsIntoAStub()"));
-        assertEquals(TestExecutionResult.Status.FAILED, ungraded.get("ungradedFailsForAnotherReason()"));
+        assertEquals(TestExecutionResult.Status.FAILED, ungraded.get("ungradedFailsForAnotherReason()"),
+                "a placeholder met by an earlier test is not this test's");
+        assertEquals(TestExecutionResult.Status.ABORTED, ungraded.get("ungradedFailsOnAPlaceholder()"));
     }
 
     @Test

@@ -104,7 +104,7 @@ class PointsTablesTest {
             String where = t.simpleName() + " (" + t.lab() + ")";
             if (!t.lab().matches("[a-z0-9]+(-[a-z0-9]+)*")) problems.add(where + ": lab is not a kebab-case name");
             if (t.points() < 1 || t.points() > 3) problems.add(where + ": " + t.points() + " points (1 to 3 a test)");
-            if (!t.hint().startsWith("Step ")) problems.add(where + ": the hint must name the lab step (\"Step K: ...\"), was \"" + t.hint() + "\"");
+            if (!t.hint().matches("Steps? .*")) problems.add(where + ": the hint must name the lab step (\"Step K: ...\"), was \"" + t.hint() + "\"");
             String source = "src/test/java/" + t.className().replaceAll("\\$.*", "").replace('.', '/') + ".java";
             if (t.hidden() && Files.exists(PROJECT.resolve(source)) && !SkeletonMaker.isHiddenTest(PROJECT, source)) {
                 problems.add(where + ": tagged hidden, but " + source + " does not say @Tag(\"hidden\") literally, so the skeleton would keep it");
