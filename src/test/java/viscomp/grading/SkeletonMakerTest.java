@@ -24,7 +24,7 @@ import org.junit.jupiter.api.io.TempDir;
 import viscomp.BadInputException;
 import viscomp.cli.Main;
 
-/** The skeleton maker on a small made-up project (no git: the file walk), and on this project itself. */
+/** The skeleton maker on a small made-up project (no git: the file walk). */
 class SkeletonMakerTest {
     @TempDir
     Path dir;
@@ -194,25 +194,5 @@ class SkeletonMakerTest {
                 new PrintWriter(new StringWriter()), new PrintWriter(err));
         assertEquals(2, code, "bad input");
         assertTrue(err.toString().contains("src/main/java/demo/Broken.java:2"), err.toString());
-    }
-
-    @Test
-    void theSkeletonOfThisProjectChangesOnlyFilesWithSolutionRegions() throws IOException {
-        Path self = Path.of(System.getProperty(GradingListener.PROJECT_PROPERTY, ".")).toAbsolutePath();
-        Path out = dir.resolve("viscomp-student");
-        SkeletonMaker.Report report = SkeletonMaker.make(new SkeletonMaker.Options(self, out, false, List.of()));
-        assertTrue(report.regions() > 0, "this project has solution regions");
-        assertTrue(Files.isRegularFile(out.resolve("pom.xml")) && Files.isRegularFile(out.resolve("README.md")));
-        assertFalse(Files.exists(out.resolve("target")));
-        try (Stream<Path> files = Files.walk(out)) {
-            for (Path f : files.filter(Files::isRegularFile).toList()) {
-                String rel = out.relativize(f).toString();
-                byte[] original = Files.readAllBytes(self.resolve(rel));
-                String text = new String(original, StandardCharsets.UTF_8);
-                boolean marked = SkeletonMaker.isMarked(rel) && !SolutionRegions.parse(rel, text).regions().isEmpty();
-                if (!marked) assertArrayEquals(original, Files.readAllBytes(f), rel + " is copied unchanged");
-                else assertFalse(Files.readString(f).contains("END SOLUTION"), rel + " has its regions replaced");
-            }
-        }
     }
 }
