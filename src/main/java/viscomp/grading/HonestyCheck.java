@@ -50,7 +50,7 @@ public final class HonestyCheck {
                 problems.add("did not run on the skeleton: " + t.name() + " (graded tests must be JUnit Jupiter tests,"
                         + " which the skeleton's run selects with -Dgroups=graded; is its class left out as hidden?)");
             } else if (s.score() > 0 || GradescopeResults.PASSED.equals(s.status())) {
-                problems.add("passes on the skeleton: " + t.name() + " (" + PointsTable.points(s.score()) + " points):"
+                problems.add("passes on the skeleton: " + t.name() + " (" + PointsTable.pointsWord(s.score()) + "):"
                         + " a graded test must score 0 until the student writes the step; its solution region has no"
                         + " stub, or the test does not check that region");
             } else if (s.extraData() != null && "not-run".equals(s.extraData().outcome())) {
