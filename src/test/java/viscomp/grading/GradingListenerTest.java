@@ -58,6 +58,7 @@ class GradingListenerTest {
 
     /** Set while the fixtures run, for the test that looks at the file in the middle of the run. */
     static volatile Path resultsDuringRun;
+    static final java.util.concurrent.CountDownLatch runawayStopped = new java.util.concurrent.CountDownLatch(1);
     static volatile JsonNode seenDuringRun;
 
     // ---- the made-up tests -----------------------------------------------------------------------------
@@ -87,6 +88,7 @@ class GradingListenerTest {
             while (System.nanoTime() < giveUp && !Thread.currentThread().isInterrupted()) {
                 Math.sqrt(giveUp); // busy, as runaway student code is
             }
+            runawayStopped.countDown();
         }
 
         @Test
@@ -298,6 +300,12 @@ class GradingListenerTest {
                 + "the centre pixel ==> expected: <#808080> but was: <#ff00ff>"), placeholder);
         assertTrue(test("neverRuns").get("output").asText().contains("the test class could not run: java.lang.IllegalStateException: no GL context"),
                 test("neverRuns").get("output").asText());
+    }
+
+    @Test
+    void theTimeLimitInterruptsTheRunawayLoopOnItsOwnThread() throws InterruptedException {
+        // SEPARATE_THREAD: the run went on after 300 ms, and the loop's thread was told to stop.
+        assertTrue(runawayStopped.await(5, java.util.concurrent.TimeUnit.SECONDS), "the timed-out loop saw its interrupt");
     }
 
     @Test
