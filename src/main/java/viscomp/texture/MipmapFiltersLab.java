@@ -207,7 +207,9 @@ public final class MipmapFiltersLab extends GlLab {
     private void applyFilters(GL3 gl, Mode mode, boolean levelsExist) {
         if (mode.min.usesMipmaps && !levelsExist) {
             // Without its levels the texture is incomplete and samples black: say why instead.
-            throw new IllegalStateException("GL_" + mode.min + " reads MIP levels, but the texture has none yet (step 3: glGenerateMipmap)");
+            // (Only a skeleton whose step 3 is not written yet gets here, hence "not done yet".)
+            throw new UnsupportedOperationException("Lab 4 (mipmap-filters) step 3: GL_" + mode.min
+                    + " reads MIP levels, but the texture has none yet (glGenerateMipmap)");
         }
         if (maxAnisotropy > 1) {
             // 1 switches anisotropic filtering off again; more than the driver's maximum is an error.
