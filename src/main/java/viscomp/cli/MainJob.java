@@ -55,10 +55,6 @@ final class MainJob {
             rows.add(new String[] {file.toString(), millis(start), String.format("ok (%d rays, %s)",
                     result.stats().totalRays(), result.stats().accelerator())});
             return false;
-        } catch (UnsupportedOperationException e) {
-            // The student skeleton: a ray tracer step not written yet is a to-do, not a failure of the job.
-            rows.add(new String[] {file.toString(), millis(start), "not done yet: " + e.getMessage()});
-            return false;
         } catch (RuntimeException e) {
             rows.add(new String[] {file.toString(), millis(start), "FAILED: " + e.getMessage()});
             return true;

@@ -87,7 +87,7 @@ class RenderCommandTest {
         assertTrue(r.err().contains("scene.yaml:9:") && r.err().contains("radius"), "file, line and problem: " + r.err());
         assertFalse(Files.exists(png) || Files.exists(json), "no partial output");
         Result missing = run("render", dir.resolve("nowhere.yaml").toString(), "--out", png.toString());
-        assertEquals(2, missing.code());
+        assertEquals(2, missing.code(), missing.err());
         assertTrue(missing.err().contains("nowhere.yaml"), missing.err());
     }
 
@@ -103,7 +103,7 @@ class RenderCommandTest {
             assertFalse(Files.exists(png));
         }
         Result spp = run("render", scene(SPHERES).toString(), "--spp", "3", "--out", png.toString());
-        assertEquals(2, spp.code());
+        assertEquals(2, spp.code(), spp.err());
         assertTrue(spp.err().contains("square"), spp.err());
     }
 

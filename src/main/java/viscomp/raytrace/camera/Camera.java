@@ -33,6 +33,18 @@ public final class Camera {
      *     or a field of view outside (0, 180) degrees
      */
     public Camera(Vec3 eye, Vec3 lookAt, Vec3 up, double fovDegrees, FovAxis axis, int width, int height) {
+        validate(eye, lookAt, up, fovDegrees, width, height);
+        this.eye = eye;
+        this.width = width;
+        this.height = height;
+        double fov = Math.toRadians(fovDegrees);
+        double fovX = axis == FovAxis.HORIZONTAL ? fov : 2 * Math.atan(Math.tan(fov / 2) * width / height);
+        this.horizontalFovDegrees = Math.toDegrees(fovX);
+        this.basis = rasterBasis(lookAt.minus(eye), up, width, height, fovX);
+    }
+
+    /** Checks a camera's inputs (what the constructor throws for) without making one. */
+    public static void validate(Vec3 eye, Vec3 lookAt, Vec3 up, double fovDegrees, int width, int height) {
         if (!eye.isFinite() || !lookAt.isFinite() || !up.isFinite()) throw new IllegalArgumentException("the camera's position, look-at point and up vector must be finite");
         Vec3 look = lookAt.minus(eye);
         if (!(look.length() > 0)) throw new IllegalArgumentException("the look-at point is the viewing position: there is no look direction");
@@ -40,13 +52,6 @@ public final class Camera {
         if (!(look.normalized().cross(up.normalized()).length() > 1e-9)) throw new IllegalArgumentException("the up vector is parallel to the look direction");
         if (!(fovDegrees > 0 && fovDegrees < 180)) throw new IllegalArgumentException("the field of view must be between 0 and 180 degrees, not " + fovDegrees);
         if (width < 1 || height < 1) throw new IllegalArgumentException("the image must be at least 1x1, not " + width + "x" + height);
-        this.eye = eye;
-        this.width = width;
-        this.height = height;
-        double fov = Math.toRadians(fovDegrees);
-        double fovX = axis == FovAxis.HORIZONTAL ? fov : 2 * Math.atan(Math.tan(fov / 2) * width / height);
-        this.horizontalFovDegrees = Math.toDegrees(fovX);
-        this.basis = rasterBasis(look, up, width, height, fovX);
     }
 
     /** u, v and o exactly as on the slide, for an image {@code width} x {@code height} and horizontal field of view {@code fov} (radians). */

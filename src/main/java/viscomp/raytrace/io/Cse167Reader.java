@@ -101,7 +101,7 @@ public final class Cse167Reader {
             if (width < 0) throw new BadInputException(file, 0, "no 'size width height' command");
             if (camera == null) throw new BadInputException(file, 0, "no 'camera' command");
             try {
-                camera.camera(width, height);
+                camera.validate(width, height);
             } catch (IllegalArgumentException e) {
                 throw new BadInputException(file, cameraLine, e.getMessage());
             }

@@ -127,7 +127,7 @@ public final class SceneReader {
                     c.has("up") ? c.get("up").asVec3("up") : Vec3.Y, c.getDouble("fov", 45), axis);
             c.finish("camera", Set.of("eye", "lookAt", "up", "fov", "fovAxis"));
             try {
-                spec.camera(s.width(), s.height());
+                spec.validate(s.width(), s.height());
             } catch (IllegalArgumentException e) {
                 throw c.error("camera: " + e.getMessage());
             }

@@ -41,7 +41,7 @@ class PolygonTest {
     }
 
     @Test
-    @Graded(lab = "raytrace-polygon", points = 1, hint = "Step 1: after the plane test, is the hit point inside the polygon?")
+    @Graded(lab = "raytrace-polygon", points = 1, hint = "Step 1: after the plane test (raytrace-plane), is the hit point inside the polygon?")
     void aRayHitsAConcavePolygonOnlyWhereItIs() {
         List<Vec3> corners = new ArrayList<>();
         for (int i = 0; i < LX.length; i++) corners.add(new Vec3(LX[i], LY[i], -2));

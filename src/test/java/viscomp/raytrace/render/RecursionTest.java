@@ -33,17 +33,24 @@ class RecursionTest {
         return TestScenes.scene(cam, s, TestScenes.objects(pairs), List.of());
     }
 
+    /** raytrace(v, d) for the ray from (0, 1, 0) 45 degrees down towards -z (without the camera, so only the recursion is tested). */
+    private static Color traceDownAtFloor(Scene scene) {
+        RayTracer tracer = new RayTracer(scene, new viscomp.raytrace.accel.BruteForce(scene.shapes()));
+        return tracer.raytrace(new viscomp.raytrace.math.Ray(new Vec3(0, 1, 0), new Vec3(0, -1, -1).normalized()), 0, 1, -1,
+                new TraceContext(scene.settings().maxDepth()));
+    }
+
     @Test
     @Graded(lab = "raytrace-recursion", points = 2, hint = "Step 1: a reflective surface adds k_r times the colour raytrace(t, r) returns for the reflected ray")
     void aMirrorFloorShowsWhatItReflectsWeightedByItsReflectivity() {
         // The floor mirrors the ray up into a red wall y = 3 that glows (emission), at depth 1.
         Material mirror = Material.builder("mirror").reflective(new Color(0.5, 0.25, 1)).build();
         Scene scene = downAtFloor(mirror, List.of(new AxisPlane(1, 3), TestScenes.emissive(new Color(1, 0.8, 0.6))), 5);
-        Color c = TestScenes.render(scene).film().get(0, 0);
+        Color c = traceDownAtFloor(scene);
         assertEquals(0.5, c.r(), 1e-9, "k_r (0.5, 0.25, 1) times the glowing ceiling (1, 0.8, 0.6): red");
         assertEquals(0.2, c.g(), 1e-9, "green");
         assertEquals(0.6, c.b(), 1e-9, "blue");
-        Color rayCast = TestScenes.render(downAtFloor(mirror, List.of(new AxisPlane(1, 3), TestScenes.emissive(new Color(1, 0.8, 0.6))), 0)).film().get(0, 0);
+        Color rayCast = traceDownAtFloor(downAtFloor(mirror, List.of(new AxisPlane(1, 3), TestScenes.emissive(new Color(1, 0.8, 0.6))), 0));
         assertEquals(Color.BLACK, rayCast, "at maximum depth 0 (ray casting) no reflection ray is cast: the black mirror shows nothing");
     }
 

@@ -57,7 +57,6 @@ class SamplePatternTest {
     }
 
     @Test
-    @Graded(lab = "raytrace-antialias", points = 2, hint = "Steps 1-2: supersampling averages the samples, so an edge pixel gets the covered fraction")
     void aPixelHalfCoveredByAnEdgeGetsHalfTheColourWithSupersampling() {
         // A 2x1 image of a white glowing square whose edge x = 0 runs exactly through the middle of the image.
         CameraSpec cam = new CameraSpec(new Vec3(0, 0, 5), Vec3.ZERO, Vec3.Y, 20, FovAxis.HORIZONTAL);

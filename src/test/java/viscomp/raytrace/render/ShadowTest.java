@@ -12,10 +12,7 @@ import viscomp.grading.Graded;
 import viscomp.raytrace.TestScenes;
 import viscomp.raytrace.TestScenes.AxisSquare;
 import viscomp.raytrace.accel.BruteForce;
-import viscomp.raytrace.light.Attenuation;
-import viscomp.raytrace.light.DirectionalLight;
 import viscomp.raytrace.light.LightSample;
-import viscomp.raytrace.light.PointLight;
 import viscomp.raytrace.math.Color;
 import viscomp.raytrace.math.Vec3;
 import viscomp.raytrace.scene.Scene;
@@ -30,9 +27,12 @@ class ShadowTest {
         return new RayTracer(scene, new BruteForce(scene.shapes()));
     }
 
+    /** What a point light at {@code light} gives a point {@code from}: the unit direction and the distance. */
     private static LightSample towards(Vec3 from, Vec3 light) {
         LightSample s = new LightSample();
-        new PointLight(light, Color.WHITE, Attenuation.NONE).sample(from, 0, null, s);
+        s.direction = light.minus(from).normalized();
+        s.distance = light.minus(from).length();
+        s.color = Color.WHITE;
         return s;
     }
 
@@ -57,10 +57,12 @@ class ShadowTest {
         RayTracer tracer = tracerWith(new AxisSquare(1, 200, 0, 0, 150));
         TraceContext ctx = new TraceContext(2);
         LightSample sun = new LightSample();
-        new DirectionalLight(new Vec3(0, 1, 0), Color.WHITE).sample(Vec3.ZERO, 0, null, sun);
+        sun.direction = Vec3.Y;
+        sun.distance = Double.POSITIVE_INFINITY;
         assertFalse(tracer.isVisible(Vec3.ZERO, Vec3.Y, sun, ctx), "a square 200 units overhead hides a light straight up");
         LightSample slanted = new LightSample();
-        new DirectionalLight(new Vec3(1, 0.5, 0), Color.WHITE).sample(Vec3.ZERO, 0, null, slanted);
+        slanted.direction = new Vec3(1, 0.5, 0).normalized();
+        slanted.distance = Double.POSITIVE_INFINITY;
         assertTrue(tracer.isVisible(Vec3.ZERO, Vec3.Y, slanted, ctx), "towards (1, 0.5, 0) the square is missed (it reaches x = 150 at y = 200)");
     }
 
