@@ -296,7 +296,7 @@ public final class Sampler {
         // STUB: throw new UnsupportedOperationException("Lab (sampling) step 2: find the four texels around (u, v) and their bilinear weights, then add each texel with addTexel");
         double a = u - 0.5, b = v - 0.5; // texel centres sit at half-integers
         long i0 = floorToLong(a), j0 = floorToLong(b);
-        float alpha = (float) (a - Math.floor(a)), beta = (float) (b - Math.floor(b));
+        float alpha = fraction(a), beta = fraction(b);
         int iLeft = wrapS.wrap(i0, w), iRight = wrapS.wrap(i0 + 1, w);
         int jBelow = wrapT.wrap(j0, h), jAbove = wrapT.wrap(j0 + 1, h);
         addTexel(level, iLeft, jBelow, weight * (1 - alpha) * (1 - beta), out);
@@ -332,6 +332,12 @@ public final class Sampler {
         if (!(pMax > 0) || !Double.isFinite(pMax) || Double.isNaN(pMin)) return 1;
         double ratio = pMax / pMin; // infinite when the footprint is a line
         return ratio >= maxAnisotropy ? maxAnisotropy : Math.max(1, (int) Math.ceil(ratio));
+    }
+
+    /** frac(x) = x - floor(x), in [0, 1); 0 for a value too large to have a fraction (or infinite after scaling). */
+    static float fraction(double x) {
+        double f = x - Math.floor(x);
+        return f >= 0 && f < 1 ? (float) f : 0f;
     }
 
     /** floor(x) as a long; saturates far outside the long range (wrapping then still gives a valid index). */
