@@ -107,6 +107,15 @@ public final class Image {
      * @throws BadInputException naming the file when it is missing, unreadable or not an image
      */
     public static Image read(Path file, ColorSpace space) {
+        return fromBufferedImage(readFile(file), space);
+    }
+
+    /**
+     * Reads an image file as ImageIO decodes it (8 bits a channel for PNG and JPEG).
+     *
+     * @throws BadInputException naming the file when it is missing, unreadable, not an image or empty
+     */
+    public static BufferedImage readFile(Path file) {
         if (!Files.isRegularFile(file)) throw new BadInputException(file, "no such image file");
         BufferedImage image;
         try {
@@ -116,7 +125,7 @@ public final class Image {
         }
         if (image == null) throw new BadInputException(file, "not an image ImageIO can read (expected PNG or JPEG)");
         if (image.getWidth() < 1 || image.getHeight() < 1) throw new BadInputException(file, "the image has no pixels");
-        return fromBufferedImage(image, space);
+        return image;
     }
 
     /** Decodes any BufferedImage: grey images from their samples, the rest through their sRGB ARGB values. */
