@@ -128,19 +128,41 @@ class GlTextureStateTest {
             assertEquals(cpu.levels(), glLevels.size(), "levels of a " + size[0] + "x" + size[1] + " texture");
             // Level by level, each from GL's own (8-bit) level before it, so rounding does not pile up.
             int worst = 0, worstChain = 0;
+            double worstBilinear = 0;
             for (int l = 0; l < cpu.levels(); l++) {
                 Image seen = glLevels.get(l);
                 Image expected = (l == 0 ? base : MipPyramid.build(glLevels.get(l - 1)).level(1)).quantized(ColorSpace.LINEAR);
                 assertEquals(cpu.level(l).width() + "x" + cpu.level(l).height(), seen.width() + "x" + seen.height(), "size of level " + l);
                 worst = Math.max(worst, Metrics.compare(expected, seen, ColorSpace.LINEAR, null, 1).maxAbsError());
                 worstChain = Math.max(worstChain, Metrics.compare(cpu.level(l), seen, ColorSpace.LINEAR, null, 1).maxAbsError());
+                if (l > 0) worstBilinear = Math.max(worstBilinear, bilinearDifference(glLevels.get(l - 1), seen));
             }
             boolean powerOfTwo = Integer.bitCount(size[0]) == 1 && Integer.bitCount(size[1]) == 1;
-            summary.add(String.format(Locale.ROOT, "  glGenerateMipmap, %dx%d: sizes as MipPyramid; each level within %d/255 of the box filter of GL's level before"
-                    + " (%d/255 from the CPU's float pyramid)%s",
-                    size[0], size[1], worst, worstChain, powerOfTwo ? "" : " (non-power-of-two: GL is free to filter differently)"));
-            if (powerOfTwo) assertTrue(worst <= 1, "a power-of-two box pyramid should match glGenerateMipmap within 1/255 (rounding), was " + worst);
+            summary.add(String.format(Locale.ROOT, "  glGenerateMipmap, %dx%d: sizes as MipPyramid; each level within %d/255 of the box filter"
+                            + " of GL's level before (%d/255 from the CPU's float pyramid), %.2f/255 of a bilinear lookup of it at each texel's centre",
+                    size[0], size[1], worst, worstChain, worstBilinear));
+            if (powerOfTwo) {
+                assertTrue(worst <= 1, "a power-of-two box pyramid should match glGenerateMipmap within 1/255 (rounding), was " + worst);
+            } else {
+                // Not a power of two: Mesa does not average the texels a level's texel covers; it reads the level
+                // before bilinearly at that texel's centre, skipping some texels. The spec leaves the filter open.
+                assertTrue(worstBilinear <= 1, "Mesa's non-power-of-two levels should be bilinear lookups, were " + worstBilinear + "/255 off");
+            }
         }
+    }
+
+    /** How far {@code level} is from bilinear lookups of {@code before} at the centres of its texels, in 1/255. */
+    private static double bilinearDifference(Image before, Image level) {
+        Sampler bilinear = new Sampler(MipPyramid.single(before), WrapMode.CLAMP_TO_EDGE, WrapMode.CLAMP_TO_EDGE, MinFilter.LINEAR, MagFilter.LINEAR);
+        float[] out = new float[4];
+        double worst = 0;
+        for (int y = 0; y < level.height(); y++) {
+            for (int x = 0; x < level.width(); x++) {
+                bilinear.sample((x + 0.5) / level.width(), (level.height() - 0.5 - y) / level.height(), -1, out);
+                for (int c = 0; c < 4; c++) worst = Math.max(worst, 255 * Math.abs(out[c] - level.get(x, y, c)));
+            }
+        }
+        return worst;
     }
 
     @Test
