@@ -78,9 +78,38 @@ public final class BenchContext {
             millis[i] = (System.nanoTime() - start) / 1e6;
         }
         Timing timing = Timing.of(millis);
+        report(config, timing);
+        return timing;
+    }
+
+    /**
+     * Times several configurations in turns: all warm-ups first, then round after round one timed run of
+     * each. On a shared machine a burst of other work then slows every configuration alike, instead of
+     * whichever happened to be running. Returns the timings in the order given.
+     */
+    public Map<String, Timing> timeInTurns(Map<String, Runnable> configs) {
+        for (int i = 0; i < warmups; i++) configs.values().forEach(Runnable::run);
+        Map<String, double[]> millis = new java.util.LinkedHashMap<>();
+        configs.keySet().forEach(k -> millis.put(k, new double[runs]));
+        for (int i = 0; i < runs; i++) {
+            for (Map.Entry<String, Runnable> c : configs.entrySet()) {
+                long start = System.nanoTime();
+                c.getValue().run();
+                millis.get(c.getKey())[i] = (System.nanoTime() - start) / 1e6;
+            }
+        }
+        Map<String, Timing> timings = new java.util.LinkedHashMap<>();
+        millis.forEach((k, v) -> {
+            Timing t = Timing.of(v);
+            report(k, t);
+            timings.put(k, t);
+        });
+        return timings;
+    }
+
+    private void report(String config, Timing timing) {
         log.printf(java.util.Locale.ROOT, "  %-40s %10.2f ms (median of %d, %.2f .. %.2f)%n", config, timing.medianMillis(), runs,
                 timing.minMillis(), timing.maxMillis());
         log.flush();
-        return timing;
     }
 }

@@ -80,13 +80,14 @@ public final class BenchWriter {
         StringBuilder md = new StringBuilder();
         md.append("# bench ").append(result.name()).append(": ").append(result.title()).append("\n\n");
         if (!result.description().isBlank()) md.append(result.description().strip()).append("\n\n");
-        md.append("| config | ").append(result.label(BenchResult.MILLIS)).append(" |");
+        md.append("| config | ").append(result.label(BenchResult.MILLIS)).append(" | ms, fastest run |");
         for (BenchResult.Column c : result.columns()) md.append(' ').append(c.label()).append(" |");
-        md.append("\n|---|---:|");
+        md.append("\n|---|---:|---:|");
         for (int i = 0; i < result.columns().size(); i++) md.append("---:|");
         md.append('\n');
         for (BenchResult.Row row : result.rows()) {
-            md.append("| ").append(row.config().replace("|", "\\|")).append(" | ").append(number(row.timing().medianMillis(), 2)).append(" |");
+            md.append("| ").append(row.config().replace("|", "\\|")).append(" | ").append(number(row.timing().medianMillis(), 2))
+                    .append(" | ").append(number(row.timing().minMillis(), 2)).append(" |");
             for (BenchResult.Column c : result.columns()) md.append(' ').append(number(row.value(c.name()), c.decimals())).append(" |");
             md.append('\n');
         }
@@ -94,8 +95,10 @@ public final class BenchWriter {
         for (String note : result.notes()) md.append(note.strip()).append("\n\n");
         md.append("![").append(result.plots().get(0).title()).append("](").append(fileName(result, "")).append(")\n\n");
         md.append(String.format(Locale.ROOT,
-                "Ran on %s, %d cores, %s, %s, %s. Times are the median of %d runs after %d warm-up runs of each configuration.%n",
-                machine.cpu(), machine.cores(), machine.jvm(), machine.os(), machine.date(), result.runs(), result.warmups()));
+                "Ran on %s, %d cores, %s, %s, %s%s. Times are the median of %d runs after %d warm-up runs of each configuration.%n",
+                machine.cpu(), machine.cores(), machine.jvm(), machine.os(), machine.date(),
+                Double.isNaN(machine.load()) ? "" : String.format(Locale.ROOT, ", load average %.1f", machine.load()),
+                result.runs(), result.warmups()));
         return md.toString();
     }
 

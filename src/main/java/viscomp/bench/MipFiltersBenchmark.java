@@ -80,7 +80,7 @@ public final class MipFiltersBenchmark implements Benchmark {
                         "A %dx%d view of a plane tiled with `%s` (%dx%d, sRGB), eye 1 unit up, pitched 10 degrees down, 40 degree field "
                                 + "of view, one copy of the texture per %.2f units, out to 24 units (about 1 texel per pixel at the bottom of the "
                                 + "frame, %.0f at the far edge). Each configuration is rendered by `viscomp.sampling.Sampler` on one thread "
-                                + "(ray-plane hit, analytic derivatives, lookup per pixel); the ground truth averages %s per pixel of "
+                                + "(ray-plane hit, analytic derivatives, lookup per pixel), the configurations timed in turns; the ground truth averages %s per pixel of "
                                 + "bilinear lookups of the full-resolution texture. Errors are on the 8-bit sRGB values of the %d plane pixels "
                                 + "(the sky is masked out).",
                         width, height, textureName, texture.width(), texture.height(), tile, groundTruth.maxRho(), groundTruth.summary(),
@@ -96,21 +96,27 @@ public final class MipFiltersBenchmark implements Benchmark {
                 .plot("", "mip-filters: error against time per frame", BenchResult.MILLIS, "rmse", true, false)
                 .plot("over4", "mip-filters: share of pixels more than 4/255 off", BenchResult.MILLIS, "share_over_4", true, false);
 
-        List<Image> frames = new ArrayList<>();
+        // Every configuration renders into its own slot; they are timed in turns (see BenchContext.timeInTurns).
+        Image[] frames = new Image[configs.size()];
+        java.util.Map<String, Runnable> runs = new java.util.LinkedHashMap<>();
+        for (int i = 0; i < configs.size(); i++) {
+            int k = i;
+            runs.put(configs.get(i).name(), () -> frames[k] = render(view, configs.get(k)));
+        }
+        java.util.Map<String, Timing> timings = context.timeInTurns(runs);
         java.util.Map<String, double[]> found = new java.util.LinkedHashMap<>(); // config -> millis, rmse, rmse far
-        for (Config config : configs) {
-            Image[] frame = new Image[1];
-            Timing timing = context.time(config.name(), () -> frame[0] = render(view, config));
-            Metrics.Report r = Metrics.compare(truth, frame[0], ColorSpace.SRGB, sky, 4);
-            result.row(config.name(), timing, r.rmse(), r.psnr(), r.overShare(), r.maxAbsError(), r.ssim(),
-                    Metrics.compare(truth, frame[0], ColorSpace.SRGB, near, 4).rmse(),
-                    Metrics.compare(truth, frame[0], ColorSpace.SRGB, middle, 4).rmse(),
-                    Metrics.compare(truth, frame[0], ColorSpace.SRGB, far, 4).rmse());
-            found.put(config.name(), new double[] {timing.medianMillis(), r.rmse(), Metrics.compare(truth, frame[0], ColorSpace.SRGB, far, 4).rmse()});
-            frames.add(frame[0]);
+        for (int i = 0; i < configs.size(); i++) {
+            String name = configs.get(i).name();
+            Image frame = frames[i];
+            Metrics.Report r = Metrics.compare(truth, frame, ColorSpace.SRGB, sky, 4);
+            double rmseFar = Metrics.compare(truth, frame, ColorSpace.SRGB, far, 4).rmse();
+            result.row(name, timings.get(name), r.rmse(), r.psnr(), r.overShare(), r.maxAbsError(), r.ssim(),
+                    Metrics.compare(truth, frame, ColorSpace.SRGB, near, 4).rmse(),
+                    Metrics.compare(truth, frame, ColorSpace.SRGB, middle, 4).rmse(), rmseFar);
+            found.put(name, new double[] {timings.get(name).medianMillis(), r.rmse(), rmseFar});
         }
         notes(found).forEach(result::note);
-        result.image("frames", montage(view, truth, configs, frames));
+        result.image("frames", montage(view, truth, configs, List.of(frames)));
         return result.build();
     }
 

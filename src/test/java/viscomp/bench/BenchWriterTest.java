@@ -50,6 +50,18 @@ class BenchWriterTest {
     }
 
     @Test
+    void timingInTurnsRunsEveryConfigurationItsWarmUpsAndRunsInRounds() {
+        java.util.List<String> order = new java.util.ArrayList<>();
+        java.util.Map<String, Runnable> configs = new java.util.LinkedHashMap<>();
+        configs.put("a", () -> order.add("a"));
+        configs.put("b", () -> order.add("b"));
+        java.util.Map<String, Timing> t = context().timeInTurns(configs);
+        assertEquals(List.of("a", "b", "a", "b", "a", "b", "a", "b", "a", "b", "a", "b"), order, "1 warm-up round, then 5 timed rounds");
+        assertEquals(List.of("a", "b"), List.copyOf(t.keySet()));
+        assertEquals(5, t.get("b").runs());
+    }
+
+    @Test
     void theCsvHasAHeaderConfigAndMillisThenOneColumnPerMetric() {
         List<String> lines = BenchWriter.csv(sample()).lines().toList();
         assertEquals("config,millis,rmse,psnr", lines.get(0));
@@ -60,14 +72,14 @@ class BenchWriterTest {
 
     @Test
     void theMarkdownHasTheTableTheNotesThePlotAndTheMachine() {
-        Machine machine = new Machine("Test CPU 3000", 2, "Test VM 17", "TestOS 1 (amd64)", "2026-01-01T00:00:00Z");
+        Machine machine = new Machine("Test CPU 3000", 2, "Test VM 17", "TestOS 1 (amd64)", "2026-01-01T00:00:00Z", 1.5);
         String md = BenchWriter.markdown(sample(), machine);
         assertTrue(md.startsWith("# bench fake-bench: a fake benchmark"), md);
-        assertTrue(md.contains("| config | ms per run (median) | RMSE (of 255) | PSNR (dB) |"), md);
-        assertTrue(md.contains("| fast | 3.00 | 9.500 | 28.5 |"), md);
+        assertTrue(md.contains("| config | ms per run (median) | ms, fastest run | RMSE (of 255) | PSNR (dB) |"), md);
+        assertTrue(md.contains("| fast | 3.00 | 1.00 | 9.500 | 28.5 |"), md);
         assertTrue(md.contains("The slow one is right."), md);
         assertTrue(md.contains("![error against time](fake-bench.png)"), md);
-        for (String s : new String[] {"Test CPU 3000", "2 cores", "Test VM 17", "TestOS 1", "2026-01-01", "median of 5 runs after 1 warm-up"}) {
+        for (String s : new String[] {"Test CPU 3000", "2 cores", "Test VM 17", "TestOS 1", "2026-01-01", "load average 1.5", "median of 5 runs after 1 warm-up"}) {
             assertTrue(md.contains(s), "'" + s + "' in " + md);
         }
     }
