@@ -5,10 +5,14 @@ import java.awt.Font;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
+import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.stream.IntStream;
 
 import viscomp.sampling.ColorSpace;
@@ -60,19 +64,21 @@ public final class MipFiltersBenchmark implements Benchmark {
         Image texture = Image.read(file, ColorSpace.SRGB);
         // 40 degree field of view, pitched 10 degrees down, eye 1 above the plane, the plane ending 24 units away;
         // one copy of the texture every 4 units at 640 pixels wide (wider copies for smaller frames, so that a
-        // pixel covers as many texels at any size): about one texel a pixel at the bottom, 90 near the far edge.
+        // pixel covers as many texels at any size): about one texel a pixel at the bottom, 140 at the far edge.
         double tile = 4.0 * 640 / width;
         GroundPlaneView view = new GroundPlaneView(width, height, 40, 10, 1, tile, 24);
         Mask sky = skyMask(view);
         // Bands of minification, by texels per pixel along the footprint's longer side (rho = 2^lambda).
         Mask near = band(view, texture, sky, 0, 4), middle = band(view, texture, sky, 4, 16), far = band(view, texture, sky, 16, Double.POSITIVE_INFINITY);
-        PrintWriterLog log = new PrintWriterLog(context);
+        PrintWriter log = context.log();
 
-        log.line("mip-filters: " + width + "x" + height + ", texture " + textureName + " (" + texture.width() + "x" + texture.height() + ")");
+        log.println("mip-filters: " + width + "x" + height + ", texture " + textureName + " (" + texture.width() + "x" + texture.height() + ")");
+        log.flush();
         long t0 = System.nanoTime();
         GroundTruth groundTruth = groundTruth(view, texture, sky);
         Image truth = groundTruth.image();
-        log.line(String.format(Locale.ROOT, "  ground truth: %.1f s, %s", (System.nanoTime() - t0) / 1e9, groundTruth.summary()));
+        log.printf(Locale.ROOT, "  ground truth: %.1f s, %s%n", (System.nanoTime() - t0) / 1e9, groundTruth.summary());
+        log.flush();
 
         List<Config> configs = configs(texture);
         BenchResult.Builder result = BenchResult.builder(name(), "time against error of GL's texture filters", context)
@@ -98,13 +104,13 @@ public final class MipFiltersBenchmark implements Benchmark {
 
         // Every configuration renders into its own slot; they are timed in turns (see BenchContext.timeInTurns).
         Image[] frames = new Image[configs.size()];
-        java.util.Map<String, Runnable> runs = new java.util.LinkedHashMap<>();
+        Map<String, Runnable> runs = new LinkedHashMap<>();
         for (int i = 0; i < configs.size(); i++) {
             int k = i;
             runs.put(configs.get(i).name(), () -> frames[k] = render(view, configs.get(k)));
         }
-        java.util.Map<String, Timing> timings = context.timeInTurns(runs);
-        java.util.Map<String, double[]> found = new java.util.LinkedHashMap<>(); // config -> millis, rmse, rmse far
+        Map<String, Timing> timings = context.timeInTurns(runs);
+        Map<String, double[]> found = new LinkedHashMap<>(); // config -> millis, rmse, rmse far
         for (int i = 0; i < configs.size(); i++) {
             String name = configs.get(i).name();
             Image frame = frames[i];
@@ -156,10 +162,10 @@ public final class MipFiltersBenchmark implements Benchmark {
      * What the numbers say about the issue's expectation (trilinear beats bilinear at little cost; nearest
      * without MIP maps is worst), written from the numbers themselves, and why a still frame says it.
      */
-    static List<String> notes(java.util.Map<String, double[]> found) {
+    static List<String> notes(Map<String, double[]> found) {
         double[] tri = found.get("linear-mipmap-linear"), bi = found.get("linear-mipmap-nearest");
         double[] lin = found.get("linear"), near = found.get("nearest");
-        String worst = found.entrySet().stream().max(java.util.Comparator.comparingDouble(e -> e.getValue()[1])).orElseThrow().getKey();
+        String worst = found.entrySet().stream().max(Comparator.comparingDouble(e -> e.getValue()[1])).orElseThrow().getKey();
         List<String> notes = new ArrayList<>();
         notes.add(String.format(Locale.ROOT,
                 "**Trilinear against bilinear.** linear-mipmap-linear has an RMSE of %.2f against %.2f for linear-mipmap-nearest, "
@@ -316,13 +322,5 @@ public final class MipFiltersBenchmark implements Benchmark {
         }
         gr.dispose();
         return out;
-    }
-
-    /** Progress lines to the context's log. */
-    private record PrintWriterLog(BenchContext context) {
-        void line(String s) {
-            context.log().println(s);
-            context.log().flush();
-        }
     }
 }

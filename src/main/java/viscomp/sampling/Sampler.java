@@ -240,7 +240,7 @@ public final class Sampler {
         return (int) Math.ceil(lambda + 0.5) - 1;
     }
 
-    /** One level read with one filter, no λ: the texel filter of steps 3 (NEAREST or LINEAR) on level {@code level}. */
+    /** One level read with one filter, no λ: step 3's NEAREST or LINEAR on level {@code level}. */
     public void sampleLevel(int level, MagFilter filter, double s, double t, float[] rgbaOut) {
         if (level < 0 || level >= widths.length) throw new IndexOutOfBoundsException("level " + level + " of 0.." + (widths.length - 1));
         clear(rgbaOut);
