@@ -11,6 +11,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 import viscomp.BadInputException;
+import viscomp.grading.Stubs;
 
 /**
  * Loads a lab's GLSL from {@code shaders/<lab>/<name>.vert} and {@code .frag} (class path, or a folder
@@ -47,8 +48,19 @@ public final class Shaders {
         return link(gl, vertPath + " + " + fragPath, vert, frag);
     }
 
-    /** Reads a shader source from the override folder or the class path. */
+    /**
+     * Reads a shader source from the override folder or the class path. A source with a GLSL stub still in
+     * it (a line whose comment says "Lab N (lab) step K: ...", as the skeleton's placeholders do) is
+     * reported to {@link Stubs#reached}: the shader still compiles and paints its placeholder, and a test
+     * that fails on it says which step is not done yet.
+     */
     public static String read(String path) {
+        String source = readSource(path);
+        Stubs.glslStub(path, source).ifPresent(Stubs::reached);
+        return source;
+    }
+
+    private static String readSource(String path) {
         Path dir = overrideDir;
         if (dir != null) {
             Path file = dir.resolve(path.substring("shaders/".length()));
