@@ -27,8 +27,11 @@ public final class AtomicFiles {
         Path tmp = null;
         try {
             Files.createDirectories(dir);
-            tmp = Files.createTempFile(dir, "." + absolute.getFileName(), ".part");
-            try (OutputStream out = Files.newOutputStream(tmp)) {
+            // Not createTempFile: it makes the file 0600, and the output would be readable by its owner only.
+            tmp = dir.resolve("." + absolute.getFileName() + "." + ProcessHandle.current().pid() + "."
+                    + Thread.currentThread().getId() + "." + System.nanoTime() + ".part");
+            try (OutputStream out = Files.newOutputStream(tmp, java.nio.file.StandardOpenOption.CREATE_NEW,
+                    java.nio.file.StandardOpenOption.WRITE)) {
                 writer.write(out);
             }
             try {
