@@ -14,6 +14,8 @@ public final class SurfacePoint {
     public double u, v;
     /** dP/du and dP/dv: how the point moves with the texture coordinates (bump mapping needs them); may be zero. */
     public Vec3 dpdu = Vec3.ZERO, dpdv = Vec3.ZERO;
+    /** The width, in scene units, of one pixel's footprint at this point (a ray cone's width); 0 when unknown. */
+    public double footprint;
 
     public void set(Vec3 point, Vec3 normal, double u, double v, Vec3 dpdu, Vec3 dpdv) {
         this.point = point;
@@ -23,5 +25,6 @@ public final class SurfacePoint {
         this.v = v;
         this.dpdu = dpdu;
         this.dpdv = dpdv;
+        this.footprint = 0;
     }
 }

@@ -88,6 +88,7 @@ public final class SceneReader {
         private final Map<String, Material> materials = new LinkedHashMap<>();
         private final List<SceneObject> objects = new ArrayList<>();
         private SphereIntersector sphereForm = SphereIntersector.GEOMETRIC;
+        private FilmEncoding encoding = FilmEncoding.LINEAR;
         private long dropped;
 
         Builder(String file, Path baseDir) {
@@ -97,6 +98,7 @@ public final class SceneReader {
 
         Scene scene(YamlMap root) {
             RenderSettings settings = root.has("render") ? settings(root.get("render").asMap("render")) : RenderSettings.defaults();
+            encoding = settings.encoding();
             CameraSpec camera = camera(root.get("camera").asMap("camera"), settings);
             Fog fog = null;
             if (root.has("fog")) {
@@ -210,7 +212,7 @@ public final class SceneReader {
                 return tex;
             }
             if (t.has("image")) {
-                Texture tex = ImageTextures.texture(t.get("image").asMap("image"), baseDir);
+                Texture tex = ImageTextures.texture(t.get("image").asMap("image"), baseDir, encoding);
                 t.finish("texture", Set.of("image"));
                 return tex;
             }

@@ -77,6 +77,10 @@ public final class RayTracer {
         Material m = n.material();
         SurfacePoint surface = ctx.surfaces[depth];
         n.shape().surface(ray, hit, surface);
+        // A ray cone for texture filtering: the pixel's footprint widens with the distance travelled along the path.
+        double travelled = (depth == 0 ? 0 : ctx.pathLength[depth - 1]) + hit.t;
+        ctx.pathLength[depth] = travelled;
+        surface.footprint = ctx.pixelSpread * travelled;
         if (m.bump() != null) {
             m.bump().apply(surface);
             counters.textureLookups += 4;          // four height samples for the central differences

@@ -39,7 +39,13 @@ public final class Renderer {
         Film film = new Film(s.width(), s.height());
         int threads = Math.max(1, Math.min(options.threads(), s.height()));
         List<TraceContext> contexts = new ArrayList<>();
-        for (int i = 0; i < threads; i++) contexts.add(new TraceContext(s.maxDepth()));
+        // Each sample's ray cone spans the pixel's angle divided among the k x k samples.
+        double pixelSpread = Math.toRadians(camera.horizontalFovDegrees()) / s.width() / s.samplesPerSide();
+        for (int i = 0; i < threads; i++) {
+            TraceContext ctx = new TraceContext(s.maxDepth());
+            ctx.pixelSpread = pixelSpread;
+            contexts.add(ctx);
+        }
 
         long renderStart = System.nanoTime();
         boolean adaptive = s.antialiasing() == Antialiasing.ADAPTIVE;

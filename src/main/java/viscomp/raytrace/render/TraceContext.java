@@ -17,10 +17,15 @@ public final class TraceContext {
     final SurfacePoint[] surfaces;
     final Hit shadowScratch = new Hit();
     final LightSample lightSample = new LightSample();
+    /** Distance travelled from the eye to the hit at each recursion level (for the ray cones of texture filtering). */
+    final double[] pathLength;
+    /** The angle (radians) one pixel's sample spans: a ray cone's spread. 0 turns texture filtering by footprint off. */
+    public double pixelSpread;
 
     public TraceContext(int maxDepth) {
         hits = new Hit[maxDepth + 1];
         surfaces = new SurfacePoint[maxDepth + 1];
+        pathLength = new double[maxDepth + 1];
         for (int i = 0; i <= maxDepth; i++) {
             hits[i] = new Hit();
             surfaces[i] = new SurfacePoint();
