@@ -1,10 +1,10 @@
-# The Utah teapot (meshes/teapot.obj, 6,320 triangles, positions only: flat shaded from the winding) in
+# The Utah teapot (meshes/teapot.obj, 6,320 triangles, positions only: smooth normals averaged from the faces) in
 # chrome on a checkerboard, reflecting it: meshes, mirror reflection and shadows together.
 camera:
   eye: [0, 4.2, 8]
   lookAt: [0, 1.3, 0]
   up: [0, 1, 0]
-  fov: 42
+  fov: 46
 render:
   width: 480
   height: 360

@@ -375,7 +375,9 @@ public final class SceneReader {
             Path path = baseDir.resolve(fileNode.asString("file"));
             if (!Files.isRegularFile(path)) throw fileNode.error("mesh file not found: " + path);
             MeshData data = MeshReaders.read(path);
+            // smooth: the file's vertex normals, or normals averaged from the faces when it has none; false: flat.
             boolean smooth = s.getBoolean("smooth", true);
+            if (smooth) data = data.withComputedNormals();
             Map<String, Material> byPart = new LinkedHashMap<>();
             YamlNode partMaterials = s.opt("materials");
             if (partMaterials != null) {

@@ -131,6 +131,18 @@ class MeshReadersTest {
     }
 
     @Test
+    void smoothNormalsAreAveragedFromTheFacesAroundASharedVertexOnly() throws IOException {
+        // Two triangles folded along the shared edge (1)-(2): the shared vertices get the average, the others their face's normal.
+        MeshData m = read("fold.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 2 4 3\n").withComputedNormals();
+        double[] n = m.normals();
+        assertEquals(1, n[2], 1e-12, "vertex 0 belongs only to the first face (normal +z)");
+        double[] shared = {n[3], n[4], n[5]};
+        double len = Math.sqrt(shared[0] * shared[0] + shared[1] * shared[1] + shared[2] * shared[2]);
+        assertEquals(1, len, 1e-12, "normalised");
+        assertTrue(shared[0] < 0 && shared[2] > 0 && shared[2] < 1, "the shared vertex leans between the two faces");
+    }
+
+    @Test
     void theBunnyAndTheTeapotAndTheCornellBoxAreRead() {
         Path meshes = Path.of(System.getProperty("viscomp.project.dir", ".")).resolve("scenes/meshes");
         assertEquals(75408, MeshReaders.read(meshes.resolve("bunny.off")).triangleCount());

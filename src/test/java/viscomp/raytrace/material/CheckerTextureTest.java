@@ -11,7 +11,7 @@ class CheckerTextureTest {
     private static final Color RED = new Color(1, 0, 0), WHITE = Color.WHITE;
 
     @Test
-    @Graded(lab = "raytrace-textures", points = 2, hint = "Step 1: square (floor(s/size), floor(t/size)); even sum -> first colour, odd -> second")
+    @Graded(lab = "raytrace-textures", points = 2, hint = "Step 1: find the square (s, t) lies in (mind negative coordinates), then choose the colour by its parity")
     void neighbouringSquaresAlternateIncludingAcrossZero() {
         CheckerTexture checker = new CheckerTexture(WHITE, RED, 0.5);
         assertEquals(WHITE, checker.colorAt(0.1, 0.1), "(0.1, 0.1) is in square (0, 0): even");

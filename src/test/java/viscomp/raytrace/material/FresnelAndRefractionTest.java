@@ -17,7 +17,7 @@ class FresnelAndRefractionTest {
     }
 
     @Test
-    @Graded(lab = "raytrace-recursion", points = 1, hint = "Step 1: r = d - 2 (d.N) N: the angle of reflection equals the angle of incidence")
+    @Graded(lab = "raytrace-recursion", points = 1, hint = "Step 1: the perfect reflection of d about N: the angle of reflection equals the angle of incidence")
     void theReflectedRayLeavesAtTheAngleItArrived() {
         Vec3 d = at(35);
         Vec3 r = Reflection.reflect(d, Vec3.Y);

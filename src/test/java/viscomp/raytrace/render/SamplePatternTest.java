@@ -21,7 +21,7 @@ import viscomp.raytrace.scene.Scene;
 
 class SamplePatternTest {
     @Test
-    @Graded(lab = "raytrace-antialias", points = 1, hint = "Step 1: sample (i, j) of k x k sits at the centre of grid cell (i, j): ((i + 1/2)/k, (j + 1/2)/k)")
+    @Graded(lab = "raytrace-antialias", points = 1, hint = "Step 1: a regular k x k grid over the pixel, one sample in the middle of each cell")
     void theRegularGridPutsOneSampleAtTheCentreOfEachCell() {
         double[] o = new double[2 * 9];
         SamplePattern.regular(3, o);
