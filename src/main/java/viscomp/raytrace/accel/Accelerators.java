@@ -22,7 +22,8 @@ public final class Accelerators {
     static Function<List<Shape>, Accelerator> builder(AcceleratorKind kind) {
         return switch (kind) {
             case NONE -> BruteForce::new;
-            case BVH, KDTREE -> null;   // the acceleration issue adds these
+            case BVH -> Bvh::new;
+            case KDTREE -> KdTree::new;
         };
     }
 

@@ -2,7 +2,9 @@ package viscomp.raytrace.accel;
 
 /**
  * Exact counts of the work done, one instance per rendering thread (plain fields, no sharing, no atomics);
- * the renderer sums them when the threads are done, so {@code --stats} counts are exact.
+ * the renderer sums them when the threads are done, so {@code --stats} counts are exact. Being the one
+ * per-thread object every accelerator is handed, it also carries their scratch memory (traversal stacks, the
+ * kd-tree's mailbox), so a ray allocates nothing; that is not a count and {@link #add} leaves it alone.
  */
 public final class RayCounters {
     public long primaryRays;
@@ -23,6 +25,14 @@ public final class RayCounters {
     public long raysStoppedAtMaxDepth;
     /** Samples whose colour was not finite and was replaced by black (a defect if ever non-zero). */
     public long nonFiniteSamples;
+
+    private TraversalScratch scratch;
+
+    /** This thread's traversal memory, made on first use. */
+    TraversalScratch scratch() {
+        TraversalScratch s = scratch;
+        return s != null ? s : (scratch = new TraversalScratch());
+    }
 
     public void add(RayCounters o) {
         primaryRays += o.primaryRays;

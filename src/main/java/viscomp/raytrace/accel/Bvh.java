@@ -1,0 +1,311 @@
+package viscomp.raytrace.accel;
+
+import java.util.List;
+
+import viscomp.raytrace.geometry.Hit;
+import viscomp.raytrace.geometry.Shape;
+import viscomp.raytrace.math.Bounds;
+import viscomp.raytrace.math.Ray;
+import viscomp.raytrace.math.Vec3;
+
+/**
+ * The slides' "bounding volume hierarchies": boxes around boxes, so a ray that misses a box skips everything
+ * inside it. Built by the surface area heuristic ({@link BvhBuilder}); traversed near child first, skipping
+ * every box that starts beyond the closest hit found so far.
+ *
+ * <p>The hot loop uses flat arrays, no object per node: {@code nodes} holds 8 floats per node (32 bytes, as
+ * pbrt-v4's): the box (min x, y, z, max x, y, z, rounded outwards to float), then two ints stored as float
+ * bits: for an inner node the index of its second child (the first child follows the node) and the split
+ * axis; for a leaf the first of its references in {@code leafShape}/{@code leafPrimitive} and their count.
+ * A leaf's references are next to each other in those arrays (the build sorts them), so testing a leaf
+ * reads one run of memory.
+ */
+public final class Bvh implements Accelerator {
+    /**
+     * How to build: {@code buckets} of the binned SAH, at most {@code maxLeafSize} primitives a leaf unless the
+     * SAH prefers splitting, {@code traversalCost} of one node step in units of a primitive test, {@code threads}.
+     */
+    public record Options(int buckets, int maxLeafSize, double traversalCost, int threads) {
+        public Options {
+            if (buckets < 2 || buckets > 1024) throw new IllegalArgumentException("buckets must be 2 to 1024, not " + buckets);
+            if (maxLeafSize < 1 || maxLeafSize > 255) throw new IllegalArgumentException("maxLeafSize must be 1 to 255, not " + maxLeafSize);
+            if (!(traversalCost >= 0) || !Double.isFinite(traversalCost)) throw new IllegalArgumentException("traversalCost must be >= 0, not " + traversalCost);
+            if (threads < 1) throw new IllegalArgumentException("threads must be at least 1, not " + threads);
+        }
+
+        /**
+         * pbrt-v4's 12 buckets and at most 4 primitives a leaf; a node step costs one primitive test (pbrt-v4: half
+         * of one), measured as fast on the bunny with 46 instead of 68 bytes a triangle (README, "Acceleration"); all cores.
+         */
+        public static Options defaults() { return new Options(12, 4, 1, Runtime.getRuntime().availableProcessors()); }
+
+        public Options withThreads(int t) { return new Options(buckets, maxLeafSize, traversalCost, t); }
+    }
+
+    /** Bytes of one node. */
+    static final int NODE_BYTES = 32;
+
+    private final SceneReferences refs;
+    private final float[] nodes;
+    /** The references (shape, primitive) in leaf order: the scene references' own arrays, reordered. */
+    private final int[] leafShape;
+    private final int[] leafPrimitive;
+    private final int depth;
+    private final Options options;
+
+    public Bvh(List<Shape> shapes) { this(shapes, Options.defaults()); }
+
+    public Bvh(List<Shape> shapes, Options options) {
+        this.options = options;
+        refs = new SceneReferences(shapes, options);
+        int n = refs.count();
+        if (n == 0) {
+            nodes = new float[0];
+            leafShape = leafPrimitive = new int[0];
+            depth = 0;
+            return;
+        }
+        BvhBuilder builder = new BvhBuilder(refs.boxes(), refs.centroids(), n, options.buckets(), options.maxLeafSize(), options.traversalCost());
+        BvhBuilder.Node root = builder.build(options.threads());
+        refs.releaseBuildInput();
+        int[] size = new int[2];   // nodes, depth
+        measure(root, 1, size);
+        nodes = new float[8 * size[0]];
+        depth = size[1];
+        if (depth >= TraversalScratch.STACK_SIZE) throw new IllegalStateException("BVH too deep for the traversal stack: " + depth);
+        int next = flatten(root, 0);
+        assert next == size[0];
+        // The references in leaf order: each leaf's are contiguous.
+        refs.reorder(builder.order);
+        leafShape = refs.shapeOf;
+        leafPrimitive = refs.primitiveOf;
+    }
+
+    private static void measure(BvhBuilder.Node node, int level, int[] size) {
+        size[0]++;
+        size[1] = Math.max(size[1], level);
+        if (!node.isLeaf()) {
+            measure(node.below, level + 1, size);
+            measure(node.above, level + 1, size);
+        }
+    }
+
+    /** Writes the subtree depth first from index {@code index}; returns the next free index. */
+    private int flatten(BvhBuilder.Node node, int index) {
+        int o = 8 * index;
+        for (int a = 0; a < 3; a++) {
+            nodes[o + a] = floatBelow(node.box[a]);
+            nodes[o + 3 + a] = floatAbove(node.box[3 + a]);
+        }
+        if (node.isLeaf()) {
+            nodes[o + 6] = Float.intBitsToFloat(node.first);
+            nodes[o + 7] = Float.intBitsToFloat(node.count << 2);
+            return index + 1;
+        }
+        int second = flatten(node.below, index + 1);
+        nodes[o + 6] = Float.intBitsToFloat(second);
+        nodes[o + 7] = Float.intBitsToFloat(node.axis);
+        return flatten(node.above, second);
+    }
+
+    // Ints kept in a float[] as their bits: Float.intBitsToFloat and floatToRawIntBits give back the same bits for
+    // every pattern that is not a NaN, and non-negative ints below 0x7f800000 (indices, count << 2) are not.
+
+    /** The largest float not above x (a box corner rounded outwards, so the float box still contains the double one). */
+    static float floatBelow(double x) {
+        float f = (float) x;
+        return f > x ? Math.nextDown(f) : f;
+    }
+
+    static float floatAbove(double x) {
+        float f = (float) x;
+        return f < x ? Math.nextUp(f) : f;
+    }
+
+    /**
+     * The slab test: does the ray P0 + tV meet the box {@code boxes[o .. o + 5]} (min x, y, z, max x, y, z) for
+     * some t with tMin <= t <= tMax? The box is the overlap of three slabs, each the space between two parallel
+     * planes; the ray is inside the x slab for t between (min_x - P0_x) / V_x and (max_x - P0_x) / V_x (the
+     * nearer of the two first), and likewise for y and z. It meets the box where all three intervals and
+     * [tMin, tMax] overlap: from the largest entry to the smallest exit.
+     *
+     * <p>The caller passes 1 / V per axis (infinite for a zero component: then the interval is all t, or none,
+     * as the origin is inside the slab or not). Conservative bounds: each far distance is widened by
+     * {@link Bounds#FAR_WIDENING} = 1 + 2 gamma(3) (pbrt's argument: min - P0, 1 / V and the product each round
+     * once, so each computed distance is within gamma(3) of the exact one, near ones too; widening the far one
+     * by twice that keeps every interval that overlaps exactly). The comparisons are written so that a NaN (a
+     * zero direction component with the origin exactly on a slab plane, 0 * infinity) keeps the interval:
+     * an unsure case counts as a hit. Callers have tMin >= 0, so a negative far distance is a box behind the
+     * ray whether widened or not.
+     */
+    static boolean slabTest(float[] boxes, int o, double ox, double oy, double oz, double invDx, double invDy, double invDz,
+                            double tMin, double tMax) {
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-bvh) step 1: the slab test: where the ray enters and leaves each axis' slab, and whether those intervals and [tMin, tMax] overlap");
+        double t0 = tMin, t1 = tMax;
+        double near = (boxes[o] - ox) * invDx, far = (boxes[o + 3] - ox) * invDx;
+        if (near > far) { double s = near; near = far; far = s; }
+        far *= Bounds.FAR_WIDENING;
+        if (near > t0) t0 = near;
+        if (far < t1) t1 = far;
+        near = (boxes[o + 1] - oy) * invDy;
+        far = (boxes[o + 4] - oy) * invDy;
+        if (near > far) { double s = near; near = far; far = s; }
+        far *= Bounds.FAR_WIDENING;
+        if (near > t0) t0 = near;
+        if (far < t1) t1 = far;
+        near = (boxes[o + 2] - oz) * invDz;
+        far = (boxes[o + 5] - oz) * invDz;
+        if (near > far) { double s = near; near = far; far = s; }
+        far *= Bounds.FAR_WIDENING;
+        if (near > t0) t0 = near;
+        if (far < t1) t1 = far;
+        return t0 <= t1;
+        // END SOLUTION
+    }
+
+    @Override
+    public String name() { return AcceleratorKind.BVH.id(); }
+
+    @Override
+    public Bounds bounds() { return refs.bounds; }
+
+    @Override
+    public long primitiveCount() { return refs.primitiveCount; }
+
+    public Options options() { return options; }
+
+    /** Nodes in the tree. */
+    public int nodeCount() { return nodes.length / 8; }
+
+    /** Levels from the root to the deepest leaf (1 for a single leaf). */
+    public int depth() { return depth; }
+
+    /** Bytes the tree keeps beyond the shapes: its nodes and its two references a primitive. */
+    public long memoryBytes() { return 4L * nodes.length + 4L * leafShape.length + 4L * leafPrimitive.length; }
+
+    @Override
+    public boolean closestHit(Ray ray, double tMin, Hit hit, RayCounters counters) {
+        boolean found = refs.closestUnbounded(ray, tMin, hit, counters);
+        if (nodes.length == 0) return found;
+        return traverseClosest(ray, tMin, hit, found, -1, counters, 0) || found;
+    }
+
+    @Override
+    public boolean anyHit(Ray ray, double tMin, double tMax, Hit scratch, RayCounters counters) {
+        if (refs.anyUnbounded(ray, tMin, tMax, scratch, counters)) return true;
+        return nodes.length > 0 && traverseAny(ray, tMin, tMax, scratch, counters, 0);
+    }
+
+    /** An instance's closest hit: {@code ray} is in this tree's (object) space, hits are reported as shape {@code reportAs}. */
+    boolean closestInInstance(Ray ray, double tMin, Hit hit, boolean found, int reportAs, RayCounters counters, int level) {
+        return nodes.length > 0 && traverseClosest(ray, tMin, hit, found, reportAs, counters, level);
+    }
+
+    boolean anyInInstance(Ray ray, double tMin, double tMax, Hit scratch, RayCounters counters, int level) {
+        return nodes.length > 0 && traverseAny(ray, tMin, tMax, scratch, counters, level);
+    }
+
+    /**
+     * Near child first: at an inner node, the child on the side the ray comes from along the split axis is
+     * visited first and the other pushed; every box is tested against (tMin, hit.t], so once a hit is found the
+     * boxes beyond it are skipped. Returns whether this traversal found a (closer) hit.
+     */
+    private boolean traverseClosest(Ray ray, double tMin, Hit hit, boolean found, int reportAs, RayCounters counters, int level) {
+        Vec3 origin = ray.origin(), dir = ray.direction();
+        double ox = origin.x(), oy = origin.y(), oz = origin.z();
+        double invDx = 1 / dir.x(), invDy = 1 / dir.y(), invDz = 1 / dir.z();
+        // Bit a set: the ray goes towards lower coordinates along axis a, so the upper child is the near one.
+        int negative = (invDx < 0 ? 1 : 0) | (invDy < 0 ? 2 : 0) | (invDz < 0 ? 4 : 0);
+        int[] stack = counters.scratch().nodeStack(level);
+        float[] nodes = this.nodes;
+        int[] leafShape = this.leafShape, leafPrimitive = this.leafPrimitive;
+        long boxTests = 0, primitiveTests = 0;
+        boolean foundHere = false;
+        int sp = 0, node = 0;
+        while (true) {
+            int o = node << 3;
+            boxTests++;
+            // hit.t widened like a far distance: a box whose entry rounds to just above a hit's t is not skipped.
+            if (slabTest(nodes, o, ox, oy, oz, invDx, invDy, invDz, tMin, hit.t * Bounds.FAR_WIDENING)) {
+                int link = Float.floatToRawIntBits(nodes[o + 6]);
+                int info = Float.floatToRawIntBits(nodes[o + 7]);
+                int count = info >>> 2;
+                if (count == 0) {
+                    if ((negative >> info & 1) != 0) {
+                        stack[sp++] = node + 1;
+                        node = link;
+                    } else {
+                        stack[sp++] = link;
+                        node++;
+                    }
+                    continue;
+                }
+                for (int i = link, end = link + count; i < end; i++) {
+                    int s = leafShape[i], k = leafPrimitive[i];
+                    if (k >= 0) primitiveTests++;
+                    if (refs.closest(s, k, reportAs < 0 ? s : reportAs, ray, tMin, hit, found || foundHere, counters, level)) foundHere = true;
+                }
+            }
+            if (sp == 0) break;
+            node = stack[--sp];
+        }
+        counters.boxTests += boxTests;
+        counters.primitiveTests += primitiveTests;
+        return foundHere;
+    }
+
+    /** Any hit: the same walk, stopping at the first primitive hit (a shadow ray needs no more). */
+    private boolean traverseAny(Ray ray, double tMin, double tMax, Hit scratch, RayCounters counters, int level) {
+        Vec3 origin = ray.origin(), dir = ray.direction();
+        double ox = origin.x(), oy = origin.y(), oz = origin.z();
+        double invDx = 1 / dir.x(), invDy = 1 / dir.y(), invDz = 1 / dir.z();
+        int negative = (invDx < 0 ? 1 : 0) | (invDy < 0 ? 2 : 0) | (invDz < 0 ? 4 : 0);
+        int[] stack = counters.scratch().nodeStack(level);
+        float[] nodes = this.nodes;
+        long boxTests = 0, primitiveTests = 0;
+        double tLimit = tMax * Bounds.FAR_WIDENING;   // widened as in traverseClosest
+        boolean hit = false;
+        int sp = 0, node = 0;
+        search:
+        while (true) {
+            int o = node << 3;
+            boxTests++;
+            if (slabTest(nodes, o, ox, oy, oz, invDx, invDy, invDz, tMin, tLimit)) {
+                int link = Float.floatToRawIntBits(nodes[o + 6]);
+                int info = Float.floatToRawIntBits(nodes[o + 7]);
+                int count = info >>> 2;
+                if (count == 0) {
+                    if ((negative >> info & 1) != 0) {
+                        stack[sp++] = node + 1;
+                        node = link;
+                    } else {
+                        stack[sp++] = link;
+                        node++;
+                    }
+                    continue;
+                }
+                for (int i = link, end = link + count; i < end; i++) {
+                    int k = leafPrimitive[i];
+                    if (k >= 0) primitiveTests++;
+                    if (refs.any(leafShape[i], k, ray, tMin, tMax, scratch, counters, level)) {
+                        hit = true;
+                        break search;
+                    }
+                }
+            }
+            if (sp == 0) break;
+            node = stack[--sp];
+        }
+        counters.boxTests += boxTests;
+        counters.primitiveTests += primitiveTests;
+        return hit;
+    }
+
+    // For the tests (same package): the tree itself, to check that it is the same for the same input.
+    float[] nodeArray() { return nodes.clone(); }
+
+    int[] leafShapes() { return leafShape.clone(); }
+
+    int[] leafPrimitives() { return leafPrimitive.clone(); }
+}
