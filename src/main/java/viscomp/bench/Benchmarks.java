@@ -11,7 +11,8 @@ public final class Benchmarks {
     private Benchmarks() {}
 
     private static final List<Supplier<Benchmark>> ALL = List.of(
-            MipFiltersBenchmark::new);
+            MipFiltersBenchmark::new,
+            AccelBenchmark::new);
 
     /** Fresh instances of every benchmark, in the order above. */
     public static List<Benchmark> all() {

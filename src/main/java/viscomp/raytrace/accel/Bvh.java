@@ -66,46 +66,14 @@ public final class Bvh implements Accelerator {
             return;
         }
         BvhBuilder builder = new BvhBuilder(refs.boxes(), refs.centroids(), n, options.buckets(), options.maxLeafSize(), options.traversalCost());
-        BvhBuilder.Node root = builder.build(options.threads());
+        nodes = builder.build(options.threads());
+        depth = builder.depth;
         refs.releaseBuildInput();
-        int[] size = new int[2];   // nodes, depth
-        measure(root, 1, size);
-        nodes = new float[8 * size[0]];
-        depth = size[1];
         if (depth >= TraversalScratch.STACK_SIZE) throw new IllegalStateException("BVH too deep for the traversal stack: " + depth);
-        int next = flatten(root, 0);
-        assert next == size[0];
         // The references in leaf order: each leaf's are contiguous.
         refs.reorder(builder.order);
         leafShape = refs.shapeOf;
         leafPrimitive = refs.primitiveOf;
-    }
-
-    private static void measure(BvhBuilder.Node node, int level, int[] size) {
-        size[0]++;
-        size[1] = Math.max(size[1], level);
-        if (!node.isLeaf()) {
-            measure(node.below, level + 1, size);
-            measure(node.above, level + 1, size);
-        }
-    }
-
-    /** Writes the subtree depth first from index {@code index}; returns the next free index. */
-    private int flatten(BvhBuilder.Node node, int index) {
-        int o = 8 * index;
-        for (int a = 0; a < 3; a++) {
-            nodes[o + a] = floatBelow(node.box[a]);
-            nodes[o + 3 + a] = floatAbove(node.box[3 + a]);
-        }
-        if (node.isLeaf()) {
-            nodes[o + 6] = Float.intBitsToFloat(node.first);
-            nodes[o + 7] = Float.intBitsToFloat(node.count << 2);
-            return index + 1;
-        }
-        int second = flatten(node.below, index + 1);
-        nodes[o + 6] = Float.intBitsToFloat(second);
-        nodes[o + 7] = Float.intBitsToFloat(node.axis);
-        return flatten(node.above, second);
     }
 
     // Ints kept in a float[] as their bits: Float.intBitsToFloat and floatToRawIntBits give back the same bits for

@@ -156,19 +156,37 @@ public final class KdTree implements Accelerator {
                 private static final long serialVersionUID = 1L;
 
                 @Override
-                protected Node compute() { return build(refs, cell, depthLeft, badRefines, true); }
+                protected Node compute() { return build(refs, cell, depthLeft, badRefines, true, new Sweep()); }
             };
         }
 
+        /** The sorted box faces of a node's references: one per task, reused by each node it builds (needed only before it recurses). */
+        private static final class Sweep {
+            double[] mins = new double[0], maxs = mins, flats = mins;
+
+            void ensure(int n) {
+                if (mins.length < n) {
+                    mins = new double[n];
+                    maxs = new double[n];
+                    flats = new double[n];
+                }
+            }
+        }
+
         Node build(int[] refs, double[] cell, int depthLeft, int badRefines, boolean parallel) {
+            return build(refs, cell, depthLeft, badRefines, parallel, new Sweep());
+        }
+
+        private Node build(int[] refs, double[] cell, int depthLeft, int badRefines, boolean parallel, Sweep sweep) {
             Node node = new Node();
             int n = refs.length;
             if (n <= o.maxPrimitives() || depthLeft == 0) return leaf(node, refs);
-            double cellArea = BvhBuilder.surfaceArea(cell);
+            double cellArea = BvhBuilder.surfaceArea(cell, 0);
             int[] longest = axesByExtent(cell);
             double bestCost = Double.POSITIVE_INFINITY, bestPosition = 0;
             int bestAxis = -1;
-            double[] mins = new double[n], maxs = new double[n], flats = new double[n];
+            sweep.ensure(n);
+            double[] mins = sweep.mins, maxs = sweep.maxs, flats = sweep.flats;
             // The longest axis first; the others only if it offers no split (pbrt's order).
             for (int tried = 0; tried < 3 && bestAxis < 0; tried++) {
                 int axis = longest[tried];
@@ -180,8 +198,8 @@ public final class KdTree implements Accelerator {
                 }
                 int flatCount = 0;
                 for (int i = 0; i < n; i++) if (mins[i] == maxs[i]) flats[flatCount++] = mins[i];
-                Arrays.sort(mins);
-                Arrays.sort(maxs);
+                Arrays.sort(mins, 0, n);
+                Arrays.sort(maxs, 0, n);
                 Arrays.sort(flats, 0, flatCount);
                 // Candidate planes: every box face inside the cell. A box goes below a plane at x if it reaches
                 // below x (min < x), above if it reaches above (max > x), and to both if it lies in the plane;
@@ -238,11 +256,11 @@ public final class KdTree implements Accelerator {
             if (parallel && n >= PARALLEL_MIN) {
                 RecursiveTask<Node> b = task(below, belowCell, depthLeft - 1, badRefines);
                 b.fork();
-                node.above = build(above, aboveCell, depthLeft - 1, badRefines, true);
+                node.above = build(above, aboveCell, depthLeft - 1, badRefines, true, sweep);
                 node.below = b.join();
             } else {
-                node.below = build(below, belowCell, depthLeft - 1, badRefines, parallel);
-                node.above = build(above, aboveCell, depthLeft - 1, badRefines, parallel);
+                node.below = build(below, belowCell, depthLeft - 1, badRefines, parallel, sweep);
+                node.above = build(above, aboveCell, depthLeft - 1, badRefines, parallel, sweep);
             }
             return node;
         }
@@ -263,10 +281,12 @@ public final class KdTree implements Accelerator {
             return node;
         }
 
+        /** The axes, longest extent of the cell first (ties: x before y before z). */
         private static int[] axesByExtent(double[] cell) {
-            Integer[] axes = {0, 1, 2};
-            Arrays.sort(axes, (a, b) -> Double.compare(cell[3 + b] - cell[b], cell[3 + a] - cell[a]));
-            return new int[] {axes[0], axes[1], axes[2]};
+            double dx = cell[3] - cell[0], dy = cell[4] - cell[1], dz = cell[5] - cell[2];
+            int first = dx >= dy && dx >= dz ? 0 : dy >= dz ? 1 : 2;
+            int second = first == 0 ? (dy >= dz ? 1 : 2) : first == 1 ? (dx >= dz ? 0 : 2) : (dx >= dy ? 0 : 1);
+            return new int[] {first, second, 3 - first - second};
         }
     }
 
