@@ -66,7 +66,7 @@ import viscomp.raytrace.scene.SceneObject;
  *
  * <p>Parameters ({@code --set KEY=VALUE}): {@code size} (512; quick 48), {@code none-size} (64; quick 12),
  * {@code max-triangles} (1000000; quick 4000), {@code scaling-size} (256; quick 32), {@code mesh}
- * (scenes/meshes/bunny.off), {@code cold} (true: fresh-JVM builds in child processes; quick false).
+ * (scenes/meshes/bunny.off; quick teapot.obj), {@code cold} (true: fresh-JVM builds in child processes; quick false).
  */
 public final class AccelBenchmark implements Benchmark {
     /** DESIGN.md: Sunflow 0.07.3 on this machine type, JVM warm, structure built (ms). */
@@ -83,9 +83,9 @@ public final class AccelBenchmark implements Benchmark {
 
     /** A row's numbers, NaN where they do not apply. */
     record Numbers(double triangles, double threads, double buildMillis, double rays, double raysPerSecond, double nsPerRay,
-                   double primitivePerRay, double boxPerRay, double bytesPerTriangle, double speedup) {
+                   double sphereNsPerRay, double primitivePerRay, double boxPerRay, double bytesPerTriangle, double speedup) {
         double[] values() {
-            return new double[] {triangles, threads, buildMillis, rays, raysPerSecond, nsPerRay, primitivePerRay, boxPerRay, bytesPerTriangle, speedup};
+            return new double[] {triangles, threads, buildMillis, rays, raysPerSecond, nsPerRay, sphereNsPerRay, primitivePerRay, boxPerRay, bytesPerTriangle, speedup};
         }
     }
 
@@ -97,15 +97,14 @@ public final class AccelBenchmark implements Benchmark {
         int maxTriangles = context.intParameter("max-triangles", quick ? 4000 : 1_000_000);
         int scalingSize = context.intParameter("scaling-size", quick ? 32 : 256);
         boolean cold = Boolean.parseBoolean(context.parameter("cold", quick ? "false" : "true"));
-        Path meshFile = Path.of(context.parameter("mesh", "scenes/meshes/bunny.off"));
+        Path meshFile = Path.of(context.parameter("mesh", quick ? "scenes/meshes/teapot.obj" : "scenes/meshes/bunny.off"));
         if (size < 8 || noneSize < 4 || scalingSize < 8 || maxTriangles < 1000) {
             throw new BadInputException("--set size >= 8, none-size >= 4, scaling-size >= 8, max-triangles >= 1000");
         }
         if (!Files.isRegularFile(meshFile)) throw new BadInputException(meshFile, "mesh file not found (run from the project folder or --set mesh=FILE)");
         PrintWriter log = context.log();
         int cores = Runtime.getRuntime().availableProcessors();
-        MeshData data = MeshReaders.read(meshFile);
-        TriangleMesh bunny = new TriangleMesh(data.positions(), data.parts().get(0).triangles(), null, null, Transform.IDENTITY);
+        TriangleMesh bunny = readMesh(meshFile);
         List<Shape> shapes = List.of(bunny);
         int n = bunny.triangleCount();
         log.printf(Locale.ROOT, "accel: %s, %,d triangles, %dx%d, %d cores%n", meshFile, n, size, size, cores);
@@ -126,6 +125,7 @@ public final class AccelBenchmark implements Benchmark {
                 .column("rays", "rays", 0)
                 .column("mrays_per_s", "M rays/s", 2)
                 .column("ns_per_ray", "ns per ray", 0)
+                .column("sphere_ns_per_ray", "ns per ray (sphere kernel)", 0)
                 .column("primitive_tests_per_ray", "primitive tests per ray", 2)
                 .column("box_tests_per_ray", "box tests per ray", 2)
                 .column("bytes_per_triangle", "bytes per triangle", 1)
@@ -152,15 +152,19 @@ public final class AccelBenchmark implements Benchmark {
             Accelerator a = built.get(e.getKey());
             int t = e.getKey().endsWith("1 thread") ? 1 : cores;
             double one = buildTimes.get(e.getKey().replaceAll(", .*", ", 1 thread")).medianMillis();
-            result.row(e.getKey(), e.getValue(), new Numbers(n, t, e.getValue().medianMillis(), Double.NaN, Double.NaN, Double.NaN,
+            result.row(e.getKey(), e.getValue(), new Numbers(n, t, e.getValue().medianMillis(), Double.NaN, Double.NaN, Double.NaN, Double.NaN,
                     Double.NaN, Double.NaN, bytesPerTriangle(a, n), one / e.getValue().medianMillis()).values());
         }
 
         // 2. Renders of the bunny: primary (constant shader) and shadow (diffuse, one point light), 1 thread and all cores.
+        // DESIGN.md's view for the bunny (about 1 unit across); another mesh is seen the same way, distances scaled by its size.
         Vec3 centre = bunny.bounds().centre();
-        Scene constant = bunnyScene(bunny, centre, size, Material.builder("constant").ambient(viscomp.raytrace.math.Color.gray(0.8)).build(), List.of());
-        Scene diffuse = bunnyScene(bunny, centre, size, Material.builder("diffuse").diffuse(viscomp.raytrace.math.Color.gray(0.8)).build(),
-                List.of(new PointLight(new Vec3(1.5, 2.5, 3), viscomp.raytrace.math.Color.WHITE, Attenuation.NONE)));
+        double scale = meshFile.getFileName().toString().equals("bunny.off") ? 1 : Math.max(bunny.bounds().diagonal().x(), Math.max(bunny.bounds().diagonal().y(), bunny.bounds().diagonal().z()));
+        Vec3 eye = meshFile.getFileName().toString().equals("bunny.off") ? new Vec3(0, 0, 2.435) : centre.plus(new Vec3(0, 0, 2.435 * scale));
+        Vec3 lightPosition = centre.plus(new Vec3(1.5, 2.5, 3).times(scale));
+        Scene constant = bunnyScene(bunny, eye, centre, size, Material.builder("constant").ambient(viscomp.raytrace.math.Color.gray(0.8)).build(), List.of());
+        Scene diffuse = bunnyScene(bunny, eye, centre, size, Material.builder("diffuse").diffuse(viscomp.raytrace.math.Color.gray(0.8)).build(),
+                List.of(new PointLight(lightPosition, viscomp.raytrace.math.Color.WHITE, Attenuation.NONE)));
         Map<String, DoubleSupplier> renders = new LinkedHashMap<>();
         Map<String, RenderResult> rendered = new LinkedHashMap<>();
         for (AcceleratorKind kind : List.of(AcceleratorKind.BVH, AcceleratorKind.KDTREE, AcceleratorKind.NONE)) {
@@ -186,7 +190,7 @@ public final class AccelBenchmark implements Benchmark {
             String kind = e.getKey().substring(0, e.getKey().indexOf(' '));
             double bytes = kind.equals("none") ? 0 : bytesPerTriangle(built.get(kind + " build, 1 thread"), n);
             double one = renderTimes.get(e.getKey().replaceAll(", \\d+ threads?", ", 1 thread")).medianMillis();
-            result.row(e.getKey(), e.getValue(), new Numbers(n, st.threads(), Double.NaN, rays, rays / ms / 1e3, ms * 1e6 / rays,
+            result.row(e.getKey(), e.getValue(), new Numbers(n, st.threads(), Double.NaN, rays, rays / ms / 1e3, ms * 1e6 / rays, Double.NaN,
                     st.counts().primitiveTests / rays, st.counts().boxTests / rays, bytes, one / ms).values());
         }
 
@@ -244,13 +248,13 @@ public final class AccelBenchmark implements Benchmark {
                     RayCounters c = counts.get(config);
                     double rays = sphereRays.length;
                     scaling.get(kind + " ns per ray")[i] = ms * 1e6 / rays;
-                    result.row(config, e.getValue(), new Numbers(tris, 1, Double.NaN, rays, rays / ms / 1e3, ms * 1e6 / rays,
+                    result.row(config, e.getValue(), new Numbers(tris, 1, Double.NaN, rays, rays / ms / 1e3, Double.NaN, ms * 1e6 / rays,
                             c.primitiveTests / rays, c.boxTests / rays, bytesPerTriangle(trees.get(kind), tris), Double.NaN).values());
                 } else {
                     boolean one = config.contains(", 1 thread,");
                     scaling.get(kind + " build " + (one ? "1 thread" : threads(cores)))[i] = ms;
                     double oneMs = times.get(config.replaceAll("build, \\d+ threads?,", "build, 1 thread,")).medianMillis();
-                    result.row(config, e.getValue(), new Numbers(tris, one ? 1 : cores, ms, Double.NaN, Double.NaN, Double.NaN, Double.NaN,
+                    result.row(config, e.getValue(), new Numbers(tris, one ? 1 : cores, ms, Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN,
                             Double.NaN, bytesPerTriangle(trees.get(kind), tris), oneMs / ms).values());
                 }
             }
@@ -272,8 +276,20 @@ public final class AccelBenchmark implements Benchmark {
         result.chart("build", r -> lineChart("accel: build time against triangles (sphere)", "triangles", "build ms", triangleCounts, buildSeries));
         result.image("bunny", montage(rendered, threadCounts(cores)[threadCounts(cores).length - 1]));
 
-        notes(result, context, n, cores, buildTimes, renderTimes, rendered, built, firstBuild, coldBvh, coldKd, scaling, triangleCounts);
+        notes(result, meshFile.getFileName().toString(), size, n, cores, buildTimes, renderTimes, rendered, built, firstBuild, coldBvh, coldKd, scaling, triangleCounts);
         return result.build();
+    }
+
+    /** A mesh file's triangles, all its parts in one mesh. */
+    static TriangleMesh readMesh(Path file) {
+        MeshData data = MeshReaders.read(file);
+        int[] all = new int[3 * data.triangleCount()];
+        int k = 0;
+        for (MeshData.Part part : data.parts()) {
+            System.arraycopy(part.triangles(), 0, all, k, part.triangles().length);
+            k += part.triangles().length;
+        }
+        return new TriangleMesh(data.positions(), all, null, null, Transform.IDENTITY);
     }
 
     static int[] threadCounts(int cores) { return cores > 1 ? new int[] {1, cores} : new int[] {1}; }
@@ -304,9 +320,9 @@ public final class AccelBenchmark implements Benchmark {
         return (System.nanoTime() - start) / 1e6;
     }
 
-    static Scene bunnyScene(TriangleMesh bunny, Vec3 centre, int size, Material material, List<Light> lights) {
+    static Scene bunnyScene(TriangleMesh bunny, Vec3 eye, Vec3 centre, int size, Material material, List<Light> lights) {
         RenderSettings s = RenderSettings.defaults().withSize(size, size).withMaxDepth(0);
-        return new Scene("bunny", new CameraSpec(new Vec3(0, 0, 2.435), centre, Vec3.Y, 30, FovAxis.HORIZONTAL), s,
+        return new Scene("bunny", new CameraSpec(eye, centre, Vec3.Y, 30, FovAxis.HORIZONTAL), s,
                 List.of(new SceneObject("bunny", bunny, material)), lights, null, 0);
     }
 
@@ -360,7 +376,7 @@ public final class AccelBenchmark implements Benchmark {
 
     private static XYChart lineChart(String title, String x, String y, double[] xs, Map<String, double[]> series) {
         XYChart chart = new XYChartBuilder().width(900).height(560).title(title).xAxisTitle(x).yAxisTitle(y).build();
-        Styler styler = chart.getStyler();
+        org.knowm.xchart.style.XYStyler styler = chart.getStyler();
         chart.getStyler().setXAxisLogarithmic(true);
         chart.getStyler().setYAxisLogarithmic(true);
         styler.setChartBackgroundColor(Color.WHITE);
@@ -371,10 +387,24 @@ public final class AccelBenchmark implements Benchmark {
         org.knowm.xchart.style.markers.Marker[] markers = {SeriesMarkers.CIRCLE, SeriesMarkers.SQUARE, SeriesMarkers.DIAMOND, SeriesMarkers.TRIANGLE_UP,
             SeriesMarkers.TRIANGLE_DOWN, SeriesMarkers.CROSS};
         int k = 0;
+        double min = Double.POSITIVE_INFINITY, max = 0;
         for (Map.Entry<String, double[]> e : new java.util.TreeMap<>(series).entrySet()) {
             XYSeries s = chart.addSeries(e.getKey(), xs, e.getValue());
             s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
             s.setMarker(markers[k++ % markers.length]);
+            for (double v : e.getValue()) {
+                if (v > 0) {
+                    min = Math.min(min, v);
+                    max = Math.max(max, v);
+                }
+            }
+        }
+        // Whole decades at both ends of both log axes, so that they have labelled ticks.
+        styler.setXAxisMin(Math.pow(10, Math.floor(Math.log10(xs[0]))));
+        styler.setXAxisMax(Math.pow(10, Math.ceil(Math.log10(xs[xs.length - 1]))));
+        if (max > 0) {
+            styler.setYAxisMin(Math.pow(10, Math.floor(Math.log10(min))));
+            styler.setYAxisMax(Math.pow(10, Math.ceil(Math.log10(max))));
         }
         return chart;
     }
@@ -393,13 +423,13 @@ public final class AccelBenchmark implements Benchmark {
         g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
         for (int i = 0; i < keys.size(); i++) {
             g.drawImage(rendered.get(keys.get(i)).image(), i * w, label, null);
-            g.drawString(keys.get(i).replace(", " + threads(threads), ""), i * w + 6, 16);
+            g.drawString(keys.get(i).replace(", " + threads(threads), "").replace("primary", "constant shader").replace("shadow", "diffuse, a point light"), i * w + 6, 16);
         }
         g.dispose();
         return out;
     }
 
-    private static void notes(BenchResult.Builder result, BenchContext context, int n, int cores, Map<String, Timing> builds, Map<String, Timing> renders,
+    private static void notes(BenchResult.Builder result, String meshName, int size, int n, int cores, Map<String, Timing> builds, Map<String, Timing> renders,
                               Map<String, RenderResult> rendered, Map<String, Accelerator> built, double firstBuild, double coldBvh, double coldKd,
                               Map<String, double[]> scaling, double[] triangleCounts) {
         String all = threads(cores);
@@ -424,13 +454,13 @@ public final class AccelBenchmark implements Benchmark {
         double[] kdNs = scaling.get("kdtree ns per ray");
         double kdGrowth = kdNs[kdNs.length - 1] / kdNs[0];
         StringBuilder t = new StringBuilder("**The issue's targets** (this run):\n\n| target | measured | met |\n|---|---:|---|\n");
-        target(t, "at least 1000x fewer primitive tests per ray than brute force (bunny, primary)", nonePrimPerRay / bvhPrimPerRay, ">= 1000", nonePrimPerRay / bvhPrimPerRay >= 1000,
+        target(t, "at least 1000x fewer primitive tests per ray than brute force (" + meshName + ", primary)", nonePrimPerRay / bvhPrimPerRay, ">= 1000", nonePrimPerRay / bvhPrimPerRay >= 1000,
                 String.format(Locale.ROOT, "%.0fx (%.0f against %.2f)", nonePrimPerRay / bvhPrimPerRay, nonePrimPerRay, bvhPrimPerRay));
         target(t, "at most 10 primitive tests per primary ray", bvhPrimPerRay, "<= 10", bvhPrimPerRay <= 10, String.format(Locale.ROOT, "%.2f", bvhPrimPerRay));
         target(t, "at most 80 box tests per primary ray", bvhBoxPerRay, "<= 80", bvhBoxPerRay <= 80, String.format(Locale.ROOT, "%.2f", bvhBoxPerRay));
         target(t, "time per ray grows at most 4x from 1k to " + label((int) triangleCounts[triangleCounts.length - 1]) + " triangles", growth, "<= 4", growth <= 4,
                 String.format(Locale.ROOT, "%.2fx (%.0f to %.0f ns; kd-tree %.2fx)", growth, ns[0], ns[ns.length - 1], kdGrowth));
-        target(t, "BVH build under 150 ms for the bunny on one core (warm)", bvhBuild1, "< 150", bvhBuild1 < 150, String.format(Locale.ROOT, "%.1f ms", bvhBuild1));
+        target(t, "BVH build under 150 ms for " + meshName + " on one core (warm)", bvhBuild1, "< 150", bvhBuild1 < 150, String.format(Locale.ROOT, "%.1f ms", bvhBuild1));
         if (!Double.isNaN(coldBvh)) {
             target(t, "the same in a fresh JVM (not a target; Sunflow: 490 ms)", coldBvh, "< 150", coldBvh < 150, String.format(Locale.ROOT, "%.1f ms", coldBvh));
         }
@@ -442,8 +472,10 @@ public final class AccelBenchmark implements Benchmark {
         target(t, "BVH memory at most 64 bytes per triangle beyond the triangles", bytes, "<= 64", bytes <= 64, String.format(Locale.ROOT, "%.1f", bytes));
         result.note(t.toString());
 
+        boolean anchor = size == 512 && meshName.equals("bunny.off");
         StringBuilder s = new StringBuilder("**Against Sunflow 0.07.3's kd-tree** (DESIGN.md: the same view, JVM warm, structure built; "
-                + "Sunflow's runs vary by about 15% between JVMs):\n\n| | Sunflow | bvh | kdtree |\n|---|---:|---:|---:|\n");
+                + "Sunflow's runs vary by about 15% between JVMs)" + (anchor ? "" : "; **not comparable here**: Sunflow's numbers are for bunny.off at 512x512, this run is "
+                + meshName + " at " + size + "x" + size) + ":\n\n| | Sunflow | bvh | kdtree |\n|---|---:|---:|---:|\n");
         s.append(String.format(Locale.ROOT, "| trace, constant shader, 1 thread | %.0f ms | %.0f ms | %.0f ms |%n", SUNFLOW_CONSTANT_1, bvhPrimary1, kdPrimary1));
         if (cores > 1) s.append(String.format(Locale.ROOT, "| trace, constant shader, %s | %.0f ms | %.0f ms | %.0f ms |%n", all, SUNFLOW_CONSTANT_2, bvhPrimaryN, kdPrimaryN));
         s.append(String.format(Locale.ROOT, "| diffuse shader and a point light, 1 thread | %.0f ms | %.0f ms | %.0f ms |%n", SUNFLOW_DIFFUSE_1, bvhShadow1, kdShadow1));

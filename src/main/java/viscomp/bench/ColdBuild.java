@@ -8,10 +8,6 @@ import viscomp.raytrace.accel.Accelerators;
 import viscomp.raytrace.accel.Bvh;
 import viscomp.raytrace.accel.KdTree;
 import viscomp.raytrace.geometry.Shape;
-import viscomp.raytrace.geometry.TriangleMesh;
-import viscomp.raytrace.io.MeshData;
-import viscomp.raytrace.io.MeshReaders;
-import viscomp.raytrace.math.Transform;
 
 /**
  * {@code bench accel}'s fresh-JVM measurement: run in a new JVM, reads a mesh, builds one structure once and
@@ -23,9 +19,8 @@ public final class ColdBuild {
 
     public static void main(String[] args) {
         AcceleratorKind kind = Accelerators.parse(args[0]);
-        MeshData data = MeshReaders.read(Path.of(args[1]));
         int threads = Integer.parseInt(args[2]);
-        List<Shape> shapes = List.of(new TriangleMesh(data.positions(), data.parts().get(0).triangles(), null, null, Transform.IDENTITY));
+        List<Shape> shapes = List.of(AccelBenchmark.readMesh(Path.of(args[1])));
         long start = System.nanoTime();
         long nodes = kind == AcceleratorKind.BVH ? new Bvh(shapes, Bvh.Options.defaults().withThreads(threads)).nodeCount()
                 : new KdTree(shapes, KdTree.Options.defaults().withThreads(threads)).nodeCount();
