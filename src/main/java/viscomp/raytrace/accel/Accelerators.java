@@ -36,9 +36,13 @@ public final class Accelerators {
         return kinds;
     }
 
-    /** The fastest kind that exists. */
+    /**
+     * The fastest kind that exists and can run: in the student skeleton the BVH's two lab steps (the slab test,
+     * the SAH cost) are stubs until written, and until then the default is the kd-tree, so that rendering works
+     * as soon as the lecture's other steps do. ({@code --accel bvh} still chooses the BVH, and names the step.)
+     */
     public static AcceleratorKind best() {
-        for (AcceleratorKind k : PREFERENCE) if (isAvailable(k)) return k;
+        for (AcceleratorKind k : PREFERENCE) if (isAvailable(k) && (k != AcceleratorKind.BVH || Bvh.labStepsWritten())) return k;
         return AcceleratorKind.NONE;
     }
 
