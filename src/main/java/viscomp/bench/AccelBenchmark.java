@@ -104,7 +104,7 @@ public final class AccelBenchmark implements Benchmark {
         if (!Files.isRegularFile(meshFile)) throw new BadInputException(meshFile, "mesh file not found (run from the project folder or --set mesh=FILE)");
         PrintWriter log = context.log();
         int cores = Runtime.getRuntime().availableProcessors();
-        TriangleMesh bunny = readMesh(meshFile);
+        TriangleMesh bunny = BenchMeshes.read(meshFile);
         List<Shape> shapes = List.of(bunny);
         int n = bunny.triangleCount();
         log.printf(Locale.ROOT, "accel: %s, %,d triangles, %dx%d, %d cores%n", meshFile, n, size, size, cores);
@@ -280,18 +280,6 @@ public final class AccelBenchmark implements Benchmark {
         return result.build();
     }
 
-    /** A mesh file's triangles, all its parts in one mesh. */
-    static TriangleMesh readMesh(Path file) {
-        MeshData data = MeshReaders.read(file);
-        int[] all = new int[3 * data.triangleCount()];
-        int k = 0;
-        for (MeshData.Part part : data.parts()) {
-            System.arraycopy(part.triangles(), 0, all, k, part.triangles().length);
-            k += part.triangles().length;
-        }
-        return new TriangleMesh(data.positions(), all, null, null, Transform.IDENTITY);
-    }
-
     static int[] threadCounts(int cores) { return cores > 1 ? new int[] {1, cores} : new int[] {1}; }
 
     static String threads(int t) { return t + (t == 1 ? " thread" : " threads"); }
@@ -433,14 +421,11 @@ public final class AccelBenchmark implements Benchmark {
                               Map<String, RenderResult> rendered, Map<String, Accelerator> built, double firstBuild, double coldBvh, double coldKd,
                               Map<String, double[]> scaling, double[] triangleCounts) {
         String all = threads(cores);
+        java.util.function.Function<String, String> both = k -> String.format(Locale.ROOT, "%.0f (%.0f) ms", renders.get(k).medianMillis(), renders.get(k).minMillis());
         double bvhPrimary1 = renders.get("bvh primary, 1 thread").medianMillis();
         double bvhShadow1 = renders.get("bvh shadow, 1 thread").medianMillis();
         double bvhPrimaryN = renders.get("bvh primary, " + all).medianMillis();
         double bvhShadowN = renders.get("bvh shadow, " + all).medianMillis();
-        double kdPrimary1 = renders.get("kdtree primary, 1 thread").medianMillis();
-        double kdShadow1 = renders.get("kdtree shadow, 1 thread").medianMillis();
-        double kdPrimaryN = renders.get("kdtree primary, " + all).medianMillis();
-        double kdShadowN = renders.get("kdtree shadow, " + all).medianMillis();
         RenderStats bvhStats = rendered.get("bvh primary, 1 thread").stats();
         String noneKey = renders.keySet().stream().filter(k -> k.startsWith("none primary, 1 thread")).findFirst().orElseThrow();
         RenderStats noneStats = rendered.get(noneKey).stats();
@@ -466,20 +451,23 @@ public final class AccelBenchmark implements Benchmark {
         }
         if (cores > 1) {
             double s1 = bvhPrimary1 / bvhPrimaryN, s2 = bvhShadow1 / bvhShadowN;
-            target(t, "at least 1.7x speed-up from 1 to " + cores + " threads (BVH render, primary / shadow)", Math.min(s1, s2), ">= 1.7", Math.min(s1, s2) >= 1.7,
-                    String.format(Locale.ROOT, "%.2fx / %.2fx", s1, s2));
+            double f1 = renders.get("bvh primary, 1 thread").minMillis() / renders.get("bvh primary, " + all).minMillis();
+            double f2 = renders.get("bvh shadow, 1 thread").minMillis() / renders.get("bvh shadow, " + all).minMillis();
+            target(t, "at least 1.7x speed-up from 1 to " + cores + " threads (BVH render, primary / shadow; medians, and fastest runs)", Math.min(s1, s2), ">= 1.7",
+                    Math.min(s1, s2) >= 1.7, String.format(Locale.ROOT, "%.2fx / %.2fx (fastest runs: %.2fx / %.2fx)", s1, s2, f1, f2));
         }
         target(t, "BVH memory at most 64 bytes per triangle beyond the triangles", bytes, "<= 64", bytes <= 64, String.format(Locale.ROOT, "%.1f", bytes));
         result.note(t.toString());
 
         boolean anchor = size == 512 && meshName.equals("bunny.off");
         StringBuilder s = new StringBuilder("**Against Sunflow 0.07.3's kd-tree** (DESIGN.md: the same view, JVM warm, structure built; "
-                + "Sunflow's runs vary by about 15% between JVMs)" + (anchor ? "" : "; **not comparable here**: Sunflow's numbers are for bunny.off at 512x512, this run is "
+                + "Sunflow's runs vary by about 15% between JVMs). Ours: the median of the runs, and in brackets the fastest run, which "
+                + "other work on a shared machine can only slow" + (anchor ? "" : "; **not comparable here**: Sunflow's numbers are for bunny.off at 512x512, this run is "
                 + meshName + " at " + size + "x" + size) + ":\n\n| | Sunflow | bvh | kdtree |\n|---|---:|---:|---:|\n");
-        s.append(String.format(Locale.ROOT, "| trace, constant shader, 1 thread | %.0f ms | %.0f ms | %.0f ms |%n", SUNFLOW_CONSTANT_1, bvhPrimary1, kdPrimary1));
-        if (cores > 1) s.append(String.format(Locale.ROOT, "| trace, constant shader, %s | %.0f ms | %.0f ms | %.0f ms |%n", all, SUNFLOW_CONSTANT_2, bvhPrimaryN, kdPrimaryN));
-        s.append(String.format(Locale.ROOT, "| diffuse shader and a point light, 1 thread | %.0f ms | %.0f ms | %.0f ms |%n", SUNFLOW_DIFFUSE_1, bvhShadow1, kdShadow1));
-        if (cores > 1) s.append(String.format(Locale.ROOT, "| diffuse shader and a point light, %s | %.0f ms | %.0f ms | %.0f ms |%n", all, SUNFLOW_DIFFUSE_2, bvhShadowN, kdShadowN));
+        s.append(String.format(Locale.ROOT, "| trace, constant shader, 1 thread | %.0f ms | %s | %s |%n", SUNFLOW_CONSTANT_1, both.apply("bvh primary, 1 thread"), both.apply("kdtree primary, 1 thread")));
+        if (cores > 1) s.append(String.format(Locale.ROOT, "| trace, constant shader, %s | %.0f ms | %s | %s |%n", all, SUNFLOW_CONSTANT_2, both.apply("bvh primary, " + all), both.apply("kdtree primary, " + all)));
+        s.append(String.format(Locale.ROOT, "| diffuse shader and a point light, 1 thread | %.0f ms | %s | %s |%n", SUNFLOW_DIFFUSE_1, both.apply("bvh shadow, 1 thread"), both.apply("kdtree shadow, 1 thread")));
+        if (cores > 1) s.append(String.format(Locale.ROOT, "| diffuse shader and a point light, %s | %.0f ms | %s | %s |%n", all, SUNFLOW_DIFFUSE_2, both.apply("bvh shadow, " + all), both.apply("kdtree shadow, " + all)));
         s.append(String.format(Locale.ROOT, "| build, warm, 1 thread | %.0f ms | %.0f ms | %.0f ms |%n", SUNFLOW_BUILD_WARM, bvhBuild1, builds.get("kdtree build, 1 thread").medianMillis()));
         if (cores > 1) {
             s.append(String.format(Locale.ROOT, "| build, warm, %s | | %.0f ms | %.0f ms |%n", all, builds.get("bvh build, " + all).medianMillis(),

@@ -20,7 +20,7 @@ public final class ColdBuild {
     public static void main(String[] args) {
         AcceleratorKind kind = Accelerators.parse(args[0]);
         int threads = Integer.parseInt(args[2]);
-        List<Shape> shapes = List.of(AccelBenchmark.readMesh(Path.of(args[1])));
+        List<Shape> shapes = List.of(BenchMeshes.read(Path.of(args[1])));
         long start = System.nanoTime();
         long nodes = kind == AcceleratorKind.BVH ? new Bvh(shapes, Bvh.Options.defaults().withThreads(threads)).nodeCount()
                 : new KdTree(shapes, KdTree.Options.defaults().withThreads(threads)).nodeCount();

@@ -23,6 +23,7 @@ import viscomp.raytrace.camera.Camera;
 import viscomp.raytrace.camera.FovAxis;
 import viscomp.raytrace.geometry.Hit;
 import viscomp.raytrace.geometry.Shape;
+import viscomp.raytrace.geometry.SurfacePoint;
 import viscomp.raytrace.geometry.TriangleMesh;
 import viscomp.raytrace.io.MeshData;
 import viscomp.raytrace.io.MeshReaders;
@@ -44,6 +45,8 @@ import viscomp.raytrace.math.Vec3;
 public class KernelBenchmarks {
     /** Rays per invocation: a batch, so the loop and not the call dominates. */
     static final int BATCH = 4096;
+    /** Shadow rays per invocation (from the first hits of the primary rays). */
+    static final int SHADOW_BATCH = 1024;
 
     static TriangleMesh bunny() {
         MeshData data = MeshReaders.read(Path.of(System.getProperty("viscomp.project.dir", ".")).resolve("scenes/meshes/bunny.off"));
@@ -156,14 +159,20 @@ public class KernelBenchmarks {
             for (Ray ray : primary) {
                 Hit h = new Hit();
                 if (accel.closestHit(ray, 0, h, counters)) {
-                    Vec3 p = ray.at(h.t * (1 - 1e-9));
+                    // As the renderer casts them: from the lit side only, offset 1e-6 along the normal facing the eye.
+                    SurfacePoint sp = new SurfacePoint();
+                    mesh.surface(ray, h, sp);
+                    Vec3 n = sp.normal.dot(ray.direction()) < 0 ? sp.normal : sp.normal.negated();
+                    Vec3 p = sp.point.plus(n.times(1e-6));
                     Vec3 toLight = light.minus(p);
+                    if (toLight.dot(n) <= 0) continue;
                     s.add(new Ray(p, toLight.normalized()));
                     len.add(toLight.length());
                 }
             }
-            shadow = s.toArray(new Ray[0]);
-            shadowLength = len.stream().mapToDouble(Double::doubleValue).toArray();
+            if (s.size() < SHADOW_BATCH) throw new IllegalStateException("too few hits for the shadow batch: " + s.size());
+            shadow = s.subList(0, SHADOW_BATCH).toArray(new Ray[0]);
+            shadowLength = len.subList(0, SHADOW_BATCH).stream().mapToDouble(Double::doubleValue).toArray();
         }
     }
 
@@ -178,12 +187,13 @@ public class KernelBenchmarks {
         return hits;
     }
 
-    /** Per shadow ray (there are fewer than BATCH: the primary rays that hit), so the score is a mean over the batch. */
+    /** Shadow rays from the first 1024 hits towards a point light at (1.5, 2.5, 3), any hit: per ray. */
     @Benchmark
-    public int anyHitShadowRaysBatch(Traversal t) {
+    @OperationsPerInvocation(SHADOW_BATCH)
+    public int anyHitShadowRays(Traversal t) {
         int blocked = 0;
-        for (int i = 0; i < t.shadow.length; i++) {
-            if (t.accel.anyHit(t.shadow[i], 1e-6, t.shadowLength[i], t.hit, t.counters)) blocked++;
+        for (int i = 0; i < SHADOW_BATCH; i++) {
+            if (t.accel.anyHit(t.shadow[i], 0, t.shadowLength[i], t.hit, t.counters)) blocked++;
         }
         return blocked;
     }
