@@ -213,7 +213,7 @@ public final class AccelBenchmark implements Benchmark {
             int tris = sphere.triangleCount();
             log.printf(Locale.ROOT, "  sphere of %,d triangles%n", tris);
             log.flush();
-            Map<String, DoubleSupplier> configs = new LinkedHashMap<>();
+            Map<String, DoubleSupplier> configs = new LinkedHashMap<>(), traces = new LinkedHashMap<>();
             Map<String, Accelerator> trees = new LinkedHashMap<>();
             Map<String, RayCounters> counts = new LinkedHashMap<>();
             for (AcceleratorKind kind : List.of(AcceleratorKind.BVH, AcceleratorKind.KDTREE)) {
@@ -228,7 +228,7 @@ public final class AccelBenchmark implements Benchmark {
                     });
                 }
                 String trace = kind.id() + " trace, 1 thread, sphere " + label(tris);
-                configs.put(trace, () -> {
+                traces.put(trace, () -> {
                     Accelerator a = trees.get(kind.id());
                     RayCounters c = new RayCounters();
                     Hit hit = new Hit();
@@ -239,7 +239,11 @@ public final class AccelBenchmark implements Benchmark {
                     return ms;
                 });
             }
-            Map<String, Timing> times = timeInTurns(context, configs);
+            // Builds first, then the traces on the trees the last builds made: a build's garbage (and the collector's
+            // concurrent work on two cores) must not land in a trace's time, so the heap is settled in between.
+            Map<String, Timing> times = new LinkedHashMap<>(timeInTurns(context, configs));
+            System.gc();
+            times.putAll(timeInTurns(context, traces));
             for (Map.Entry<String, Timing> e : times.entrySet()) {
                 String config = e.getKey();
                 String kind = config.substring(0, config.indexOf(' '));

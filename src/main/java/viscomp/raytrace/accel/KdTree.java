@@ -20,8 +20,11 @@ import viscomp.raytrace.math.Vec3;
  * cells it crosses front to back and stops at the first cell that contains the closest hit so far. A
  * primitive in several cells is tested once per ray: each thread's mailbox remembers which ray tested it last.
  *
- * <p>Flat arrays in the hot loop: per node a split position, the index of the child above the plane (the one
- * below follows its parent) or a leaf's first reference, and axis plus count packed in one int.
+ * <p>Flat arrays in the hot loop: 16 bytes a node, two longs (pbrt's layout, with a double split): an inner node's
+ * split position (a double's bits) and the index of its child above the plane (the one below follows it) with the
+ * axis in the low two bits; a leaf's one reference itself, or the first of its entries in {@code leafRefs}, and its
+ * count with 3 in the low two bits. (A float split, as pbrt's, would round the plane off the box faces it is chosen
+ * at, and every triangle touching the plane would then straddle it: measured, twice the primitive tests.)
  */
 public final class KdTree implements Accelerator {
     /**
@@ -50,10 +53,8 @@ public final class KdTree implements Accelerator {
     private final SceneReferences refs;
     private final Options options;
     private final double[] rootBox;      // min x y z, max x y z of all bounded references
-    // Per node: the split position; the child above the plane (inner) or the first entry of leafRefs (leaf); axis | count << 2 (axis 3 = leaf).
-    private final double[] split;
-    private final int[] link;
-    private final int[] info;
+    /** Two longs a node: split bits (inner) or the reference or first leaf entry (leaf); above << 2 | axis (inner) or count << 2 | 3 (leaf). */
+    private final long[] nodes;
     /** Leaves' references (indices into refs' shapeOf/primitiveOf), a reference once in each leaf whose cell it overlaps. */
     private final int[] leafRefs;
     private final int depth;
@@ -66,8 +67,8 @@ public final class KdTree implements Accelerator {
         int n = refs.count();
         rootBox = new double[6];
         if (n == 0) {
-            split = new double[0];
-            link = info = leafRefs = new int[0];
+            nodes = new long[0];
+            leafRefs = new int[0];
             depth = 0;
             return;
         }
@@ -98,9 +99,7 @@ public final class KdTree implements Accelerator {
         refs.releaseBuildInput();
         int[] size = new int[3];   // nodes, leaf entries, depth
         measure(root, 1, size);
-        split = new double[size[0]];
-        link = new int[size[0]];
-        info = new int[size[0]];
+        nodes = new long[2 * size[0]];
         leafRefs = new int[size[1]];
         depth = size[2];
         if (depth >= TraversalScratch.STACK_SIZE) throw new IllegalStateException("kd-tree too deep for the traversal stack: " + depth);
@@ -128,16 +127,17 @@ public final class KdTree implements Accelerator {
 
     private int flatten(Node node, int index, int[] nextLeafEntry) {
         if (node.axis == LEAF) {
-            link[index] = nextLeafEntry[0];
-            info[index] = node.refs.length << 2 | LEAF;
-            System.arraycopy(node.refs, 0, leafRefs, nextLeafEntry[0], node.refs.length);
-            nextLeafEntry[0] += node.refs.length;
+            int count = node.refs.length;
+            // A leaf of one reference keeps it in the node: no detour through leafRefs (most leaves, at one primitive a leaf).
+            nodes[2 * index] = count == 1 ? node.refs[0] : nextLeafEntry[0];
+            nodes[2 * index + 1] = (long) count << 2 | LEAF;
+            System.arraycopy(node.refs, 0, leafRefs, nextLeafEntry[0], count);
+            nextLeafEntry[0] += count;
             return index + 1;
         }
-        split[index] = node.position;
-        info[index] = node.axis;
+        nodes[2 * index] = Double.doubleToRawLongBits(node.position);
         int above = flatten(node.below, index + 1, nextLeafEntry);
-        link[index] = above;
+        nodes[2 * index + 1] = (long) above << 2 | node.axis;
         return flatten(node.above, above, nextLeafEntry);
     }
 
@@ -214,17 +214,18 @@ public final class KdTree implements Accelerator {
                     while (f < flatCount && flats[f] < x) f++;
                     int inPlane = 0;
                     while (f + inPlane < flatCount && flats[f + inPlane] == x) inPlane++;
-                    if (x > lo && x < hi) {
+                    double plane = x;
+                    if (plane > lo && plane < hi) {
                         int below = i + inPlane, above = n - j + inPlane;
-                        double belowArea = 2 * (d1 * d2 + (x - lo) * (d1 + d2));
-                        double aboveArea = 2 * (d1 * d2 + (hi - x) * (d1 + d2));
+                        double belowArea = 2 * (d1 * d2 + (plane - lo) * (d1 + d2));
+                        double aboveArea = 2 * (d1 * d2 + (hi - plane) * (d1 + d2));
                         double bonus = below == 0 || above == 0 ? o.emptyBonus() : 0;
                         double cost = o.traversalCost() + o.intersectionCost() * (1 - bonus)
                                 * (belowArea / cellArea * below + aboveArea / cellArea * above);
                         if (cost < bestCost) {
                             bestCost = cost;
                             bestAxis = axis;
-                            bestPosition = x;
+                            bestPosition = plane;
                         }
                     }
                     // Next candidate: the smallest value above x.
@@ -301,12 +302,12 @@ public final class KdTree implements Accelerator {
 
     public Options options() { return options; }
 
-    public int nodeCount() { return info.length; }
+    public int nodeCount() { return nodes.length / 2; }
 
     public int depth() { return depth; }
 
     /** Bytes the tree keeps beyond the shapes: 16 a node, 4 a leaf entry, 8 a reference (shape, primitive). */
-    public long memoryBytes() { return 16L * info.length + 4L * leafRefs.length + 8L * refs.count(); }
+    public long memoryBytes() { return 8L * nodes.length + 4L * leafRefs.length + 8L * refs.count(); }
 
     /** Leaf entries per reference: how often a primitive is stored, on average (1 would be no duplication). */
     public double duplication() { return refs.count() == 0 ? 0 : leafRefs.length / (double) refs.count(); }
@@ -314,14 +315,14 @@ public final class KdTree implements Accelerator {
     @Override
     public boolean closestHit(Ray ray, double tMin, Hit hit, RayCounters counters) {
         boolean found = refs.closestUnbounded(ray, tMin, hit, counters);
-        if (info.length == 0) return found;
+        if (nodes.length == 0) return found;
         return traverse(ray, tMin, hit, found, false, Double.NaN, counters) || found;
     }
 
     @Override
     public boolean anyHit(Ray ray, double tMin, double tMax, Hit scratch, RayCounters counters) {
         if (refs.anyUnbounded(ray, tMin, tMax, scratch, counters)) return true;
-        return info.length > 0 && traverse(ray, tMin, scratch, false, true, tMax, counters);
+        return nodes.length > 0 && traverse(ray, tMin, scratch, false, true, tMax, counters);
     }
 
     /**
@@ -332,28 +333,36 @@ public final class KdTree implements Accelerator {
      * more, so rounding never skips a cell the ray enters. {@code any}: stop at the first hit below {@code tMax}.
      */
     private boolean traverse(Ray ray, double tMin, Hit hit, boolean found, boolean any, double tMax, RayCounters counters) {
+        TraversalScratch scratch = counters.scratch();
+        // The ray by axis (origin, direction, 1 / direction), so a node reads its axis' values without branching.
+        double[] r = scratch.rayArrays(0);
         Vec3 origin = ray.origin(), dir = ray.direction();
-        double ox = origin.x(), oy = origin.y(), oz = origin.z();
-        double dx = dir.x(), dy = dir.y(), dz = dir.z();
-        double invDx = 1 / dx, invDy = 1 / dy, invDz = 1 / dz;
+        r[0] = origin.x();
+        r[1] = origin.y();
+        r[2] = origin.z();
+        r[3] = dir.x();
+        r[4] = dir.y();
+        r[5] = dir.z();
+        r[6] = 1 / r[3];
+        r[7] = 1 / r[4];
+        r[8] = 1 / r[5];
         counters.boxTests++;
         // The root box, by the slab test, giving the distances where the ray enters and leaves it.
         double tEnter = tMin, tExit = (any ? tMax : hit.t) * Bounds.FAR_WIDENING;
         for (int a = 0; a < 3; a++) {
-            double o = a == 0 ? ox : a == 1 ? oy : oz, inv = a == 0 ? invDx : a == 1 ? invDy : invDz;
-            double near = (rootBox[a] - o) * inv, far = (rootBox[3 + a] - o) * inv;
+            double near = (rootBox[a] - r[a]) * r[6 + a], far = (rootBox[3 + a] - r[a]) * r[6 + a];
             if (near > far) { double s = near; near = far; far = s; }
             far *= Bounds.FAR_WIDENING;
             if (near > tEnter) tEnter = near;
             if (far < tExit) tExit = far;
         }
         if (!(tEnter <= tExit)) return false;
-        TraversalScratch scratch = counters.scratch();
         int[] stack = scratch.nodeStack(0);
         double[] ranges = scratch.rangeStack(0);
         int[] mailbox = scratch.mailbox(refs.count());
         int stamp = scratch.nextStamp();
-        int[] shapeOf = refs.shapeOf, primitiveOf = refs.primitiveOf;
+        long[] nodes = this.nodes;
+        int[] leafRefs = this.leafRefs, shapeOf = refs.shapeOf, primitiveOf = refs.primitiveOf;
         long primitiveTests = 0;
         boolean foundHere = false;
         int sp = 0, node = 0;
@@ -362,16 +371,15 @@ public final class KdTree implements Accelerator {
         while (true) {
             // The closest hit is before this cell: nothing here or further on can be closer.
             if (!any && hit.t * Bounds.FAR_WIDENING < cellMin) break;
-            int nodeInfo = info[node];
-            int axis = nodeInfo & 3;
+            long word = nodes[2 * node];
+            int info = (int) nodes[2 * node + 1];
+            int axis = info & 3;
             if (axis != LEAF) {
-                double o = axis == 0 ? ox : axis == 1 ? oy : oz;
-                double d = axis == 0 ? dx : axis == 1 ? dy : dz;
-                double inv = axis == 0 ? invDx : axis == 1 ? invDy : invDz;
-                double plane = split[node];
-                double tPlane = (plane - o) * inv;
-                boolean belowFirst = o < plane || o == plane && d <= 0;
-                int first = belowFirst ? node + 1 : link[node], second = belowFirst ? link[node] : node + 1;
+                double plane = Double.longBitsToDouble(word), o = r[axis];
+                double tPlane = (plane - o) * r[6 + axis];
+                int above = info >>> 2;
+                boolean belowFirst = o < plane || o == plane && r[3 + axis] <= 0;
+                int first = belowFirst ? node + 1 : above, second = belowFirst ? above : node + 1;
                 if (tPlane > cellMax * Bounds.FAR_WIDENING || tPlane <= 0) {
                     node = first;                      // the ray stays on the near side within this cell
                 } else if (tPlane * Bounds.FAR_WIDENING < cellMin) {
@@ -386,18 +394,19 @@ public final class KdTree implements Accelerator {
                 }
                 continue;
             }
-            for (int e = link[node], end = e + (nodeInfo >>> 2); e < end; e++) {
-                int r = leafRefs[e];
-                if (mailbox[r] == stamp) continue;     // tested already by this ray, in another cell
-                mailbox[r] = stamp;
-                int k = primitiveOf[r];
+            int count = info >>> 2;
+            for (int e = 0; e < count; e++) {
+                int ref = count == 1 ? (int) word : leafRefs[(int) word + e];
+                if (mailbox[ref] == stamp) continue;   // tested already by this ray, in another cell
+                mailbox[ref] = stamp;
+                int k = primitiveOf[ref];
                 if (k >= 0) primitiveTests++;
                 if (any) {
-                    if (refs.any(shapeOf[r], k, ray, tMin, tMax, hit, counters, 0)) {
+                    if (refs.any(shapeOf[ref], k, ray, tMin, tMax, hit, counters, 0)) {
                         foundHere = true;
                         break search;
                     }
-                } else if (refs.closest(shapeOf[r], k, shapeOf[r], ray, tMin, hit, found || foundHere, counters, 0)) {
+                } else if (refs.closest(shapeOf[ref], k, shapeOf[ref], ray, tMin, hit, found || foundHere, counters, 0)) {
                     foundHere = true;
                 }
             }
@@ -411,12 +420,28 @@ public final class KdTree implements Accelerator {
         return foundHere;
     }
 
-    // For the tests (same package).
-    int[] infoArray() { return info.clone(); }
+    // For the tests (same package): per node its info word (axis | count << 2, axis 3 a leaf) and split position.
+    int[] infoArray() {
+        int[] info = new int[nodes.length / 2];
+        for (int i = 0; i < info.length; i++) info[i] = (int) ((nodes[2 * i + 1] & 3) == LEAF ? nodes[2 * i + 1] : nodes[2 * i + 1] & 3);
+        return info;
+    }
 
-    int linkOf(int node) { return link[node]; }
+    /** The child above the plane of an inner node. */
+    int aboveOf(int node) { return (int) (nodes[2 * node + 1] >>> 2); }
+
+    /** The references of a leaf. */
+    int[] leafRefsOf(int node) {
+        int count = (int) (nodes[2 * node + 1] >>> 2);
+        int word = (int) nodes[2 * node];
+        return count == 1 ? new int[] {word} : Arrays.copyOfRange(leafRefs, word, word + count);
+    }
 
     int[] leafRefArray() { return leafRefs.clone(); }
 
-    double[] splitArray() { return split.clone(); }
+    double[] splitArray() {
+        double[] split = new double[nodes.length / 2];
+        for (int i = 0; i < split.length; i++) if ((nodes[2 * i + 1] & 3) != LEAF) split[i] = Double.longBitsToDouble(nodes[2 * i]);
+        return split;
+    }
 }

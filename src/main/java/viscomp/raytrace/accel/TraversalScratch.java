@@ -33,6 +33,15 @@ final class TraversalScratch {
         return s;
     }
 
+    private double[][] rayArrays = new double[2][];
+
+    /** Nine doubles for a traversal at nesting {@code level}: the ray's origin, direction and 1 / direction by axis. */
+    double[] rayArrays(int level) {
+        if (level >= rayArrays.length) rayArrays = java.util.Arrays.copyOf(rayArrays, level + 2);
+        double[] r = rayArrays[level];
+        return r != null ? r : (rayArrays[level] = new double[9]);
+    }
+
     /** A mailbox with room for {@code references} entries; every entry holds a stamp older than {@link #nextStamp}'s. */
     int[] mailbox(int references) {
         if (mailbox.length < references) mailbox = new int[Math.max(references, 2 * mailbox.length)];

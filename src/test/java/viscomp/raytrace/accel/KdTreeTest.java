@@ -141,9 +141,7 @@ class KdTreeTest {
     private static int walk(KdTree tree, int[] info, double[] split, int[] leafRefs, double[] boxes, int node, double[] cell, boolean[] seen) {
         int axis = info[node] & 3;
         if (axis == 3) {
-            int first = tree.linkOf(node), count = info[node] >>> 2;
-            for (int e = first; e < first + count; e++) {
-                int r = leafRefs[e];
+            for (int r : tree.leafRefsOf(node)) {
                 seen[r] = true;
                 for (int a = 0; a < 3; a++) {
                     if (boxes[6 * r + a] > cell[3 + a] || boxes[6 * r + 3 + a] < cell[a]) {
@@ -157,7 +155,7 @@ class KdTreeTest {
         below[3 + axis] = split[node];
         above[axis] = split[node];
         int next = walk(tree, info, split, leafRefs, boxes, node + 1, below, seen);
-        assertEquals(tree.linkOf(node), next, "node " + node + ": the child above follows the child below's subtree");
+        assertEquals(tree.aboveOf(node), next, "node " + node + ": the child above follows the child below's subtree");
         return walk(tree, info, split, leafRefs, boxes, next, above, seen);
     }
 }
