@@ -171,8 +171,14 @@ public class KernelBenchmarks {
                 }
             }
             if (s.size() < SHADOW_BATCH) throw new IllegalStateException("too few hits for the shadow batch: " + s.size());
-            shadow = s.subList(0, SHADOW_BATCH).toArray(new Ray[0]);
-            shadowLength = len.subList(0, SHADOW_BATCH).stream().mapToDouble(Double::doubleValue).toArray();
+            // Spread over the whole image (every k-th lit point), not only its top rows.
+            shadow = new Ray[SHADOW_BATCH];
+            shadowLength = new double[SHADOW_BATCH];
+            for (int i = 0; i < SHADOW_BATCH; i++) {
+                int k = (int) ((long) i * s.size() / SHADOW_BATCH);
+                shadow[i] = s.get(k);
+                shadowLength[i] = len.get(k);
+            }
         }
     }
 
@@ -187,7 +193,7 @@ public class KernelBenchmarks {
         return hits;
     }
 
-    /** Shadow rays from the first 1024 hits towards a point light at (1.5, 2.5, 3), any hit: per ray. */
+    /** Shadow rays from 1024 lit points spread over the image towards a point light at (1.5, 2.5, 3), any hit: per ray. */
     @Benchmark
     @OperationsPerInvocation(SHADOW_BATCH)
     public int anyHitShadowRays(Traversal t) {
