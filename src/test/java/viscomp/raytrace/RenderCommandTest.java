@@ -95,9 +95,9 @@ class RenderCommandTest {
     void anAcceleratorThatIsNotBuiltOrUnknownIsBadUsage() throws IOException {
         Path png = dir.resolve("x.png");
         for (String accel : new String[] {"bvh", "kdtree", "octree"}) {
-            Result r = run("render", scene(SPHERES).toString(), "--accel", accel, "--out", png.toString());
             if (viscomp.raytrace.accel.AcceleratorKind.byId(accel) != null
                     && viscomp.raytrace.accel.Accelerators.isAvailable(viscomp.raytrace.accel.AcceleratorKind.byId(accel))) continue;
+            Result r = run("render", scene(SPHERES).toString(), "--accel", accel, "--out", png.toString());
             assertEquals(2, r.code(), accel + ": " + r.err());
             assertTrue(r.err().contains("--accel " + accel) && r.err().contains("none"), "names the value and what exists: " + r.err());
             assertFalse(Files.exists(png));
