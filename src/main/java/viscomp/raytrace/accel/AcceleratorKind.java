@@ -6,9 +6,9 @@ import java.util.Locale;
 public enum AcceleratorKind {
     /** Test every primitive ({@link BruteForce}). */
     NONE,
-    /** A bounding-volume hierarchy (the acceleration issue). */
+    /** A bounding-volume hierarchy built by the surface area heuristic ({@link Bvh}). */
     BVH,
-    /** A kd-tree, the slides' BSP tree (the acceleration issue). */
+    /** A kd-tree, the slides' BSP tree, with SAH planes and mailboxing ({@link KdTree}). */
     KDTREE;
 
     public String id() { return name().toLowerCase(Locale.ROOT); }

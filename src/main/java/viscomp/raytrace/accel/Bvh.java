@@ -161,7 +161,7 @@ public final class Bvh implements Accelerator {
     public int depth() { return depth; }
 
     /** Bytes the tree keeps beyond the shapes: its nodes and its two references a primitive. */
-    public long memoryBytes() { return 4L * nodes.length + 4L * leafShape.length + 4L * leafPrimitive.length; }
+    public long memoryBytes() { return (long) NODE_BYTES * nodeCount() + 4L * leafShape.length + 4L * leafPrimitive.length; }
 
     @Override
     public boolean closestHit(Ray ray, double tMin, Hit hit, RayCounters counters) {
