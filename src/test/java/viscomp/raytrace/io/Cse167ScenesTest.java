@@ -12,6 +12,7 @@ import javax.imageio.ImageIO;
 
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
@@ -54,9 +55,18 @@ class Cse167ScenesTest {
     @BeforeAll
     static void findTheCourseFiles() throws IOException {
         dir = cse167Dir();
-        Assumptions.assumeTrue(Files.isDirectory(dir.resolve("scenes")) && Files.isDirectory(dir.resolve("grader-ref")),
+        if (present()) mask = ImageIO.read(dir.resolve("grader-ref/watermark_mask.png").toFile());
+    }
+
+    static boolean present() {
+        return Files.isDirectory(dir.resolve("scenes")) && Files.isDirectory(dir.resolve("grader-ref"));
+    }
+
+    /** Per test, not per class: a class skipped in @BeforeAll shows as "0 tests" and its reason is lost. */
+    @BeforeEach
+    void skipWithoutTheCourseFiles() {
+        Assumptions.assumeTrue(present(),
                 "CSE167 check skipped: no course scenes at " + dir + " (set -Dviscomp.cse167=DIR to the folder with scenes/ and grader-ref/)");
-        mask = ImageIO.read(dir.resolve("grader-ref/watermark_mask.png").toFile());
     }
 
     @ParameterizedTest(name = "{0}")
