@@ -44,11 +44,6 @@ public final class LightMapLab extends GlLab {
         }
 
         @Override
-        public String id() {
-            return LabMode.kebab(name());
-        }
-
-        @Override
         public String description() {
             return description;
         }

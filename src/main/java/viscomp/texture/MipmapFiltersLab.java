@@ -112,11 +112,6 @@ public final class MipmapFiltersLab extends GlLab {
         }
 
         @Override
-        public String id() {
-            return LabMode.kebab(name());
-        }
-
-        @Override
         public String description() {
             return description;
         }

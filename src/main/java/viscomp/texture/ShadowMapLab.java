@@ -88,11 +88,6 @@ public final class ShadowMapLab extends GlLab {
         }
 
         @Override
-        public String id() {
-            return LabMode.kebab(name());
-        }
-
-        @Override
         public String description() {
             return description;
         }

@@ -42,11 +42,6 @@ public final class TextureShadingLab extends GlLab {
         }
 
         @Override
-        public String id() {
-            return LabMode.kebab(name());
-        }
-
-        @Override
         public String description() {
             return description;
         }

@@ -63,11 +63,6 @@ public final class WrapModesLab extends GlLab {
         }
 
         @Override
-        public String id() {
-            return LabMode.kebab(name());
-        }
-
-        @Override
         public String description() {
             return description;
         }

@@ -28,11 +28,6 @@ class StubPlaceholderTest {
         STUBBED, WRITTEN;
 
         @Override
-        public String id() {
-            return LabMode.kebab(name());
-        }
-
-        @Override
         public String description() {
             return name();
         }
