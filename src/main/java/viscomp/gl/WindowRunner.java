@@ -15,7 +15,10 @@ import java.awt.image.BufferedImage;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
 
 /**
@@ -51,15 +54,20 @@ public final class WindowRunner {
 
     /** Opens the window and returns when it is closed. */
     public void run() throws InterruptedException {
+        open().awaitClosed();
+    }
+
+    /**
+     * Opens the window, starts the animator and returns at once. The handle presses keys the way the
+     * keyboard does, so a test can walk an instructor's path through the modes under Xvfb.
+     */
+    public Demo open() {
         GLCapabilities caps = new GLCapabilities(GlThread.coreProfile());
         caps.setDepthBits(24);
         GLWindow window = GLWindow.create(caps);
         window.setSize(width, height);
-        CountDownLatch closed = new CountDownLatch(1);
-        Animator animator = new Animator(window);
+        Demo demo = new Demo(window, new Animator(window), new StubPlaceholder(out));
         long start = System.nanoTime();
-        final boolean[] screenshotRequested = {false};
-        StubPlaceholder placeholder = new StubPlaceholder(out);
 
         window.addGLEventListener(new GLEventListener() {
             long frames;
@@ -67,8 +75,8 @@ public final class WindowRunner {
             @Override
             public void init(GLAutoDrawable drawable) {
                 lab.setErrorChecks(debug);
-                placeholder.init(lab, drawable.getGL().getGL3());
-                updateTitle(window, placeholder);
+                demo.placeholder.init(lab, drawable.getGL().getGL3());
+                updateTitle(window, demo.placeholder);
             }
 
             @Override
@@ -77,15 +85,16 @@ public final class WindowRunner {
                 int w = drawable.getSurfaceWidth();
                 int h = drawable.getSurfaceHeight();
                 double t = (System.nanoTime() - start) / 1e9;
-                boolean stubBefore = placeholder.message().isPresent();
-                placeholder.display(lab, gl, new Frame(w, h, gl.getDefaultDrawFramebuffer(), t, frames++));
-                if (placeholder.message().isPresent() != stubBefore) updateTitle(window, placeholder);
-                if (screenshotRequested[0]) {
-                    screenshotRequested[0] = false;
+                boolean stubBefore = demo.placeholder.message().isPresent();
+                demo.placeholder.display(lab, gl, new Frame(w, h, gl.getDefaultDrawFramebuffer(), t, frames++));
+                if (demo.placeholder.message().isPresent() != stubBefore) updateTitle(window, demo.placeholder);
+                if (demo.screenshotRequested) {
+                    demo.screenshotRequested = false;
                     gl.glBindFramebuffer(GL3.GL_READ_FRAMEBUFFER, gl.getDefaultReadFramebuffer());
                     gl.glReadBuffer(gl.getDefaultReadBuffer());
                     screenshotWriter.accept(RenderTarget.readPixels(gl, w, h));
                 }
+                demo.frames.incrementAndGet();
             }
 
             @Override
@@ -93,7 +102,7 @@ public final class WindowRunner {
 
             @Override
             public void dispose(GLAutoDrawable drawable) {
-                placeholder.dispose(lab, drawable.getGL().getGL3());
+                demo.placeholder.dispose(lab, drawable.getGL().getGL3());
             }
         });
 
@@ -101,43 +110,108 @@ public final class WindowRunner {
             @Override
             public void keyPressed(KeyEvent e) {
                 if (e.isAutoRepeat() && e.getKeyCode() != KeyEvent.VK_UP && e.getKeyCode() != KeyEvent.VK_DOWN) return;
-                short code = e.getKeyCode();
-                char c = Character.toLowerCase(e.getKeyChar());
-                if (code == KeyEvent.VK_ESCAPE) {
-                    new Thread(window::destroy, "viscomp-close").start();
-                } else if (code == KeyEvent.VK_SPACE || code == KeyEvent.VK_RIGHT) {
-                    onGlThread(window, placeholder, () -> lab.selectMode(lab.modeIndex() + 1));
-                } else if (code == KeyEvent.VK_LEFT) {
-                    onGlThread(window, placeholder, () -> lab.selectMode(lab.modeIndex() - 1));
-                } else if (c >= '1' && c <= '9' && c - '1' < lab.modes().size()) {
-                    onGlThread(window, placeholder, () -> lab.selectMode(c - '1'));
-                } else if (c == 'p') {
-                    screenshotRequested[0] = true;
-                } else if (c == 'h') {
-                    printKeys();
-                } else {
-                    for (LabKey key : lab.keys()) {
-                        if (Character.toLowerCase(key.key()) == c) {
-                            onGlThread(window, placeholder, key.action());
-                            out.println(lab.name() + ": " + key.description());
-                        }
-                    }
-                }
+                demo.press(e.getKeyCode(), e.getKeyChar());
             }
         });
 
         window.addWindowListener(new WindowAdapter() {
             @Override
             public void windowDestroyed(WindowEvent e) {
-                closed.countDown();
+                demo.closed.countDown();
             }
         });
 
+        // An exception in a frame stops the demo with the message, instead of a silent frozen window.
+        demo.animator.setUncaughtExceptionHandler((animator, drawable, cause) -> {
+            if (demo.failure == null) demo.failure = cause;
+            out.println(lab.name() + ": " + cause);
+            new Thread(window::destroy, "viscomp-close").start();
+        });
         window.setVisible(true);
-        animator.start();
+        demo.animator.start();
         printKeys();
-        closed.await();
-        animator.stop();
+        return demo;
+    }
+
+    /** A running demo: its window, and the keys as the keyboard presses them. */
+    public final class Demo {
+        private final GLWindow window;
+        private final Animator animator;
+        private final StubPlaceholder placeholder;
+        private final CountDownLatch closed = new CountDownLatch(1);
+        private final AtomicLong frames = new AtomicLong();
+        private volatile boolean screenshotRequested;
+        private volatile Throwable failure;
+
+        private Demo(GLWindow window, Animator animator, StubPlaceholder placeholder) {
+            this.window = window;
+            this.animator = animator;
+            this.placeholder = placeholder;
+        }
+
+        /** What a key press does (NEWT key code, and the character it types). */
+        public void press(short code, char typed) {
+            char c = Character.toLowerCase(typed);
+            if (code == KeyEvent.VK_ESCAPE) {
+                new Thread(window::destroy, "viscomp-close").start();
+            } else if (code == KeyEvent.VK_SPACE || code == KeyEvent.VK_RIGHT) {
+                onGlThread(window, placeholder, () -> lab.selectMode(lab.modeIndex() + 1));
+            } else if (code == KeyEvent.VK_LEFT) {
+                onGlThread(window, placeholder, () -> lab.selectMode(lab.modeIndex() - 1));
+            } else if (c >= '1' && c <= '9' && c - '1' < lab.modes().size()) {
+                onGlThread(window, placeholder, () -> lab.selectMode(c - '1'));
+            } else if (c == 'p') {
+                screenshotRequested = true;
+            } else if (c == 'h') {
+                printKeys();
+            } else {
+                for (LabKey key : lab.keys()) {
+                    if (Character.toLowerCase(key.key()) == c) {
+                        onGlThread(window, placeholder, key.action());
+                        out.println(lab.name() + ": " + key.description());
+                    }
+                }
+            }
+        }
+
+        /** The window's title: the lab, the mode and what it shows. */
+        public String title() {
+            return window.getTitle();
+        }
+
+        /** Frames drawn so far. */
+        public long frames() {
+            return frames.get();
+        }
+
+        /** Waits until {@code more} further frames have been drawn; false if the time ran out or the demo ended. */
+        public boolean awaitFrames(long more, Duration timeout) throws InterruptedException {
+            long target = frames.get() + more;
+            long deadline = System.nanoTime() + timeout.toNanos();
+            while (frames.get() < target) {
+                if (System.nanoTime() > deadline || closed.getCount() == 0) return false;
+                Thread.sleep(5);
+            }
+            return true;
+        }
+
+        /** The first exception a frame threw, or null. */
+        public Throwable failure() {
+            return failure;
+        }
+
+        /** Blocks until the window is closed (Esc, the window manager, or a failure). */
+        public void awaitClosed() throws InterruptedException {
+            closed.await();
+            animator.stop();
+        }
+
+        /** Closes the window and waits for it. */
+        public void close() throws InterruptedException {
+            press(KeyEvent.VK_ESCAPE, '\u001b');
+            if (!closed.await(20, TimeUnit.SECONDS)) throw new IllegalStateException("the demo window did not close");
+            animator.stop();
+        }
     }
 
     private void onGlThread(GLWindow window, StubPlaceholder placeholder, Runnable action) {

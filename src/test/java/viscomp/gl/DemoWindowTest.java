@@ -1,0 +1,70 @@
+package viscomp.gl;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.jogamp.newt.event.KeyEvent;
+
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.time.Duration;
+import java.util.concurrent.atomic.AtomicReference;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.extension.ExtendWith;
+
+import viscomp.texture.Labs;
+
+/**
+ * The instructor's path through every lab, in a real NEWT window (under Xvfb in CI): open the demo,
+ * Space through every mode, press each of the lab's own keys, take a screenshot with P, quit with Esc.
+ * The keys go through the same handler the keyboard uses.
+ */
+@ExtendWith(GlExtension.class)
+class DemoWindowTest {
+    static final Duration FRAME_WAIT = Duration.ofSeconds(20);
+
+    @Test
+    @Timeout(300)
+    void everyLabsDemoWalksThroughAllItsModesAndKeysAndQuitsWithEscape() throws Exception {
+        for (GlLab lab : Labs.all()) {
+            AtomicReference<BufferedImage> screenshot = new AtomicReference<>();
+            ByteArrayOutputStream console = new ByteArrayOutputStream();
+            WindowRunner.Demo demo = new WindowRunner(lab, 160, 120, true, null, new PrintStream(console, true),
+                    screenshot::set).open();
+            try {
+                assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": the first frames were drawn");
+                for (int i = 1; i <= lab.modes().size(); i++) {
+                    demo.press(KeyEvent.VK_SPACE, ' ');
+                    assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": frames after Space");
+                    LabMode expected = lab.modes().get(i % lab.modes().size());
+                    assertTrue(demo.title().contains(" - " + expected.id() + " ("),
+                            lab.name() + ": after " + i + " presses of Space the title names mode " + expected.id()
+                                    + ", but it is: " + demo.title());
+                }
+                for (LabKey key : lab.keys()) {
+                    demo.press((short) 0, key.key());
+                    assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": frames after its key " + key.key());
+                }
+                demo.press(KeyEvent.VK_LEFT, '\0');
+                assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": frames after Left");
+                assertTrue(demo.title().contains(" - " + lab.modes().get(lab.modes().size() - 1).id() + " ("),
+                        lab.name() + ": Left from the first mode goes to the last: " + demo.title());
+                demo.press((short) 0, 'p');
+                assertTrue(demo.awaitFrames(3, FRAME_WAIT), lab.name() + ": frames after P");
+                assertNull(demo.failure(), lab.name() + ": no frame failed");
+            } finally {
+                demo.close();
+            }
+            assertNull(demo.failure(), lab.name() + ": no frame failed (console: " + console + ")");
+            BufferedImage shot = screenshot.get();
+            assertNotNull(shot, lab.name() + ": P wrote a screenshot");
+            assertEquals(160, shot.getWidth(), lab.name() + ": screenshot width");
+            assertEquals(120, shot.getHeight(), lab.name() + ": screenshot height");
+        }
+    }
+}
