@@ -51,4 +51,17 @@ class SnapshotCommandTest {
         assertTrue(r.err().contains("shaders/textured-quad/quad.frag:5"), "file and line: " + r.err());
         assertFalse(Files.exists(png));
     }
+
+    @Test
+    void anImageThatCannotBeDecodedIsBadInputForEveryLabThatTakesATexture() throws Exception {
+        Path bad = Files.writeString(dir.resolve("broken.png"), "not a png");
+        for (viscomp.gl.GlLab lab : viscomp.texture.Labs.all()) {
+            if (!lab.acceptsTextureFile()) continue;
+            Path png = dir.resolve(lab.name() + ".png");
+            CommandLineTest.Result r = CommandLineTest.run("snapshot", lab.name(), "--texture", bad.toString(), "--out", png.toString());
+            assertEquals(2, r.code(), lab.name() + ": " + r.err());
+            assertTrue(r.err().contains("broken.png"), lab.name() + " names the file: " + r.err());
+            assertFalse(Files.exists(png), lab.name() + " leaves no output");
+        }
+    }
 }
