@@ -21,11 +21,14 @@ import viscomp.AtomicFiles;
 import viscomp.BadInputException;
 import viscomp.raytrace.accel.AcceleratorKind;
 import viscomp.raytrace.accel.Accelerators;
+import viscomp.raytrace.geometry.SphereIntersector;
+import viscomp.raytrace.geometry.TriangleIntersector;
 import viscomp.raytrace.io.SceneReader;
 import viscomp.raytrace.render.RenderOptions;
 import viscomp.raytrace.render.RenderResult;
 import viscomp.raytrace.render.Renderer;
 import viscomp.raytrace.scene.Antialiasing;
+import viscomp.raytrace.scene.OriginOffset;
 import viscomp.raytrace.scene.RenderSettings;
 import viscomp.raytrace.scene.Scene;
 
@@ -61,6 +64,18 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = "--no-skip", description = "switch the scene analysis off: cast every ray, to compare counts and images")
     boolean noSkip;
 
+    @Option(names = "--sphere-intersector", paramLabel = "FORM", description = "algebraic, geometric or precision-improved (default: the scene's)")
+    String sphereIntersector;
+
+    @Option(names = "--triangle-intersector", paramLabel = "TEST", description = "moller-trumbore or watertight (default: the scene's)")
+    String triangleIntersector;
+
+    @Option(names = "--origin-offset", paramLabel = "OFFSET", description = "where secondary rays start: none, fixed-epsilon or error-bound (default: the scene's)")
+    String originOffset;
+
+    @Option(names = "--origin-epsilon", paramLabel = "E", description = "the distance of fixed-epsilon, in scene units (default: the scene's, 1e-6)")
+    Double originEpsilon;
+
     @Option(names = "--out", required = true, description = "the PNG to write")
     Path out;
 
@@ -75,6 +90,10 @@ final class RenderCommand implements Callable<Integer> {
         if (threadCount < 1 || threadCount > 1024) throw new BadInputException("--threads " + threadCount + ": expected 1 to 1024");
         Scene scene = SceneReader.read(scenePath);
         scene = scene.withSettings(overrides(scene.settings()));
+        if (sphereIntersector != null || triangleIntersector != null) {
+            scene = scene.withIntersectors(sphereIntersector == null ? null : sphereForm(sphereIntersector),
+                    triangleIntersector == null ? null : triangleTest(triangleIntersector));
+        }
         RenderSettings s = scene.settings();
 
         RenderResult result;
@@ -107,10 +126,32 @@ final class RenderCommand implements Callable<Integer> {
             if (spp != null || antialias != null) s = s.withSamples(spp != null ? spp : s.samplesPerPixel(), antialias != null ? antialiasing(antialias) : s.antialiasing());
             if (maxDepth != null) s = s.withMaxDepth(maxDepth);
             if (noSkip) s = s.withSkipUnneeded(false);
+            if (originOffset != null || originEpsilon != null) {
+                s = s.withOriginOffset(originOffset != null ? offset(originOffset) : s.originOffset(),
+                        originEpsilon != null ? originEpsilon : s.originEpsilon());
+            }
         } catch (IllegalArgumentException e) {
             throw new BadInputException(e.getMessage());
         }
         return s;
+    }
+
+    private static SphereIntersector sphereForm(String id) {
+        SphereIntersector form = SphereIntersector.byId(id);
+        if (form == null) throw new BadInputException("--sphere-intersector " + id + ": expected algebraic, geometric or precision-improved");
+        return form;
+    }
+
+    private static TriangleIntersector triangleTest(String id) {
+        TriangleIntersector test = TriangleIntersector.byId(id);
+        if (test == null) throw new BadInputException("--triangle-intersector " + id + ": expected moller-trumbore or watertight");
+        return test;
+    }
+
+    private static OriginOffset offset(String id) {
+        OriginOffset o = OriginOffset.byId(id);
+        if (o == null) throw new BadInputException("--origin-offset " + id + ": expected none, fixed-epsilon or error-bound");
+        return o;
     }
 
     private static Antialiasing antialiasing(String id) {

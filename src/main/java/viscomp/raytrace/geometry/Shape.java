@@ -40,4 +40,10 @@ public interface Shape {
 
     /** The surface at a hit this shape recorded (called once per ray, for the closest hit only). */
     void surface(Ray ray, Hit hit, SurfacePoint out);
+
+    /**
+     * This shape with its spheres tested by {@code sphereTest} and its triangles by {@code triangleTest}
+     * (a shape with neither returns itself; null keeps the shape's own test).
+     */
+    default Shape withIntersectors(SphereIntersector sphereTest, TriangleIntersector triangleTest) { return this; }
 }

@@ -2,6 +2,7 @@ package viscomp.raytrace.geometry;
 
 import viscomp.raytrace.math.Bounds;
 import viscomp.raytrace.math.Ray;
+import viscomp.raytrace.math.Rounding;
 import viscomp.raytrace.math.Vec3;
 
 /**
@@ -29,6 +30,11 @@ public final class Sphere implements Shape {
     public SphereIntersector intersector() { return intersector; }
 
     @Override
+    public Shape withIntersectors(SphereIntersector sphereTest, TriangleIntersector triangleTest) {
+        return sphereTest == null || sphereTest == intersector ? this : new Sphere(centre, radius, sphereTest);
+    }
+
+    @Override
     public Bounds bounds() {
         // Widened by a relative 1e-9 so that rounding in the intersection never puts a hit outside the box.
         double r = radius * (1 + 1e-9);
@@ -48,6 +54,11 @@ public final class Sphere implements Shape {
     @Override
     public void surface(Ray ray, Hit hit, SurfacePoint out) {
         Vec3 p = ray.at(hit.t);
+        Vec3 fromCentre = p.minus(centre);
+        double distance = fromCentre.length();
+        // Back onto the sphere (pbrt's re-projection): P0 + tV carries t's error, which far away can be large;
+        // O + r (P - O) / |P - O| is within a few ulps of |O| + r of the surface, whatever t was.
+        if (distance > 0 && Double.isFinite(distance)) p = centre.plus(fromCentre.times(radius / distance));
         Vec3 n = p.minus(centre).times(1 / radius).normalized();
         double lon = Math.atan2(n.x(), n.z());
         double lat = Math.asin(Math.max(-1, Math.min(1, n.y())));
@@ -58,5 +69,6 @@ public final class Sphere implements Shape {
         Vec3 dpds = new Vec3(cl * Math.cos(lon), 0, -cl * Math.sin(lon)).times(2 * Math.PI * radius);
         Vec3 dpdt = new Vec3(-sl * Math.sin(lon), cl, -sl * Math.cos(lon)).times(Math.PI * radius);
         out.set(p, n, s, t, dpds, dpdt);
+        out.error = Rounding.gamma(8) * (Rounding.maxAbs(centre) + radius);
     }
 }

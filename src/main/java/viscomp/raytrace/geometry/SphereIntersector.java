@@ -4,9 +4,16 @@ import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Vec3;
 
 /**
- * The two ways the slides intersect a ray with a sphere. Both return the nearest t with tMin < t < tMax, or
- * {@link Double#POSITIVE_INFINITY} when there is none. V need not be unit length (rays taken into an
- * object's space are not), so both forms carry V.V where the slides assume 1.
+ * The two ways the slides intersect a ray with a sphere, and a third that keeps its precision far away.
+ * Each returns the nearest t with tMin < t < tMax, or {@link Double#POSITIVE_INFINITY} when there is none.
+ * V need not be unit length (rays taken into an object's space are not), so all forms carry V.V where the
+ * slides assume 1.
+ *
+ * <p>Why a third: both slide forms subtract two nearly equal squares when the ray starts far from the sphere
+ * (b^2 - ac, or L^T L - t_ca^2, each about distance^2 while their difference is about r^2), so in double
+ * precision they lose everything once distance^2 / r^2 passes 1 / 2^-53: a sphere of radius 0.1 seen from
+ * 1e7 away is hit at the wrong place or missed. {@link #PRECISION_IMPROVED} takes the discriminant from a
+ * vector of length about r and the roots from the stable quadratic, so nothing large is subtracted.
  */
 public enum SphereIntersector {
     /** Substitute the ray into ||P - O||^2 - r^2 = 0 and solve the quadratic in t. */
@@ -22,12 +29,29 @@ public enum SphereIntersector {
         public double nearestHit(Ray ray, Vec3 centre, double radius, double tMin, double tMax) {
             return geometric(ray, centre, radius, tMin, tMax);
         }
+    },
+    /**
+     * Ray Tracing Gems, ch. 7 (Haines, Guenther and Akenine-Moeller 2019, "Precision Improvements for
+     * Ray/Sphere Intersection"): the discriminant from the vector difference f - (f.V / V.V) V, the roots from
+     * the stable quadratic q = -(b + sign(b) sqrt(D)) / 2, t0 = c / q, t1 = q / a.
+     */
+    PRECISION_IMPROVED {
+        @Override
+        public double nearestHit(Ray ray, Vec3 centre, double radius, double tMin, double tMax) {
+            return precisionImproved(ray, centre, radius, tMin, tMax);
+        }
     };
 
     public abstract double nearestHit(Ray ray, Vec3 centre, double radius, double tMin, double tMax);
 
-    /** The name on the command line and in scene files ({@code algebraic}, {@code geometric}). */
-    public String id() { return name().toLowerCase(java.util.Locale.ROOT); }
+    /** The name on the command line and in scene files ({@code algebraic}, {@code geometric}, {@code precision-improved}). */
+    public String id() { return name().toLowerCase(java.util.Locale.ROOT).replace('_', '-'); }
+
+    /** The form of a command-line or scene-file name, or null. */
+    public static SphereIntersector byId(String id) {
+        for (SphereIntersector s : values()) if (s.id().equals(id)) return s;
+        return null;
+    }
 
     /**
      * Algebraic: ||P0 + tV - O||^2 - r^2 = 0 gives (V.V) t^2 + 2 V.(P0 - O) t + (||P0 - O||^2 - r^2) = 0
@@ -78,5 +102,50 @@ public enum SphereIntersector {
         if (tFar > tMin && tFar < tMax) return tFar;
         return Double.POSITIVE_INFINITY;
         // END SOLUTION
+    }
+
+    /**
+     * Precision-improved (RTG ch. 7). With f = P0 - O, the quadratic is (V.V) t^2 + 2 (f.V) t + (f.f - r^2) = 0.
+     * Its discriminant (b/2)^2 - ac equals (V.V) (r^2 - |l|^2), where l = f - (f.V / V.V) V runs from the centre
+     * to the point of the line nearest to it: |l| is at most about r for any ray that can hit, however far
+     * away P0 is, so r^2 - l.l keeps its digits where (f.V)^2 - (V.V)(f.f - r^2) cancels them.
+     */
+    static double precisionImproved(Ray ray, Vec3 centre, double radius, double tMin, double tMax) {
+        Vec3 v = ray.direction();
+        Vec3 f = ray.origin().minus(centre);                     // f = P0 - O
+        double a = v.dot(v);
+        double halfB = f.dot(v);                                 // b/2 = f.V
+        double c = f.dot(f) - radius * radius;                   // |f|^2 - r^2: exact enough, it is divided, never subtracted from
+        Vec3 l = f.minus(v.times(halfB / a));                    // the centre's perpendicular to the line
+        double discriminant = a * (radius * radius - l.dot(l));  // (b/2)^2 - ac, from a vector of length about r
+        if (!(discriminant >= 0)) return Double.POSITIVE_INFINITY;   // a miss (NaN too: a direction of length 0)
+        return stableRoots(a, halfB, c, discriminant, tMin, tMax);
+    }
+
+    /**
+     * The stable quadratic for a t^2 + 2 halfB t + c = 0 with discriminant halfB^2 - a c: q = -(halfB +
+     * sign(halfB) sqrt(discriminant)) adds two numbers of one sign (no cancellation), then t0 = c / q and
+     * t1 = q / a (their product is c / a). Returns the nearer root in (tMin, tMax), else the farther, else infinity.
+     */
+    static double stableRoots(double a, double halfB, double c, double discriminant, double tMin, double tMax) {
+        // BEGIN SOLUTION
+        // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-sphere) step 3: the two roots by the stable quadratic (precision-improved form)");
+        double q = -(halfB + Math.copySign(Math.sqrt(discriminant), halfB));
+        if (q == 0) return Double.POSITIVE_INFINITY;             // halfB = 0 and a tangent: P0 on the sphere, t = 0
+        double t0 = c / q, t1 = q / a;
+        double tNear = Math.min(t0, t1), tFar = Math.max(t0, t1);
+        if (tNear > tMin && tNear < tMax) return tNear;
+        if (tFar > tMin && tFar < tMax) return tFar;             // P0 inside the sphere: the far root
+        return Double.POSITIVE_INFINITY;
+        // END SOLUTION
+    }
+
+    /** The discriminant (b/2)^2 - ac as {@link #PRECISION_IMPROVED} computes it (for tests and the benchmark). */
+    public static double improvedDiscriminant(Ray ray, Vec3 centre, double radius) {
+        Vec3 v = ray.direction();
+        Vec3 f = ray.origin().minus(centre);
+        double a = v.dot(v);
+        Vec3 l = f.minus(v.times(f.dot(v) / a));
+        return a * (radius * radius - l.dot(l));
     }
 }

@@ -16,6 +16,12 @@ public final class SurfacePoint {
     public Vec3 dpdu = Vec3.ZERO, dpdv = Vec3.ZERO;
     /** The width, in scene units, of one pixel's footprint at this point (a ray cone's width); 0 when unknown. */
     public double footprint;
+    /**
+     * How far {@link #point} may lie from the true surface in any coordinate (scene units), as the shape knows
+     * from how it computed the point; 0 when it knows nothing better than the ray's own rounding. The robust
+     * origin offset of secondary rays ({@code render.SecondaryRays}) clears this.
+     */
+    public double error;
 
     public void set(Vec3 point, Vec3 normal, double u, double v, Vec3 dpdu, Vec3 dpdv) {
         this.point = point;
@@ -26,5 +32,6 @@ public final class SurfacePoint {
         this.dpdu = dpdu;
         this.dpdv = dpdv;
         this.footprint = 0;
+        this.error = 0;
     }
 }

@@ -3,6 +3,7 @@ package viscomp.raytrace.geometry;
 import viscomp.raytrace.accel.RayCounters;
 import viscomp.raytrace.math.Bounds;
 import viscomp.raytrace.math.Ray;
+import viscomp.raytrace.math.Rounding;
 import viscomp.raytrace.math.Transform;
 import viscomp.raytrace.math.Vec3;
 
@@ -52,6 +53,22 @@ public final class TransformedShape implements Shape {
         // END SOLUTION
     }
 
+    /** How far M p may be from the true surface when p was within {@code objectError} of it in object space. */
+    private double pointError(Vec3 objectPoint, double objectError) {
+        double rowSum = 0, translation = 0;
+        for (int i = 0; i < 3; i++) {
+            rowSum = Math.max(rowSum, Math.abs(objectToWorld.get(i, 0)) + Math.abs(objectToWorld.get(i, 1)) + Math.abs(objectToWorld.get(i, 2)));
+            translation = Math.max(translation, Math.abs(objectToWorld.get(i, 3)));
+        }
+        return rowSum * objectError + Rounding.gamma(4) * (rowSum * Rounding.maxAbs(objectPoint) + translation);
+    }
+
+    @Override
+    public Shape withIntersectors(SphereIntersector sphereTest, TriangleIntersector triangleTest) {
+        Shape changed = inner.withIntersectors(sphereTest, triangleTest);
+        return changed == inner ? this : new TransformedShape(changed, objectToWorld);
+    }
+
     @Override
     public int primitiveCount() { return inner.primitiveCount(); }
 
@@ -76,6 +93,8 @@ public final class TransformedShape implements Shape {
         inner.surface(toObjectSpace(ray), hit, out);
         Vec3 shading = out.shadingNormal;
         boolean bent = shading != out.normal;
+        // The point's error bound grows by M's largest row sum, plus the rounding of M p itself.
+        out.error = pointError(out.point, out.error);
         out.point = objectToWorld.point(out.point);
         out.normal = normalToWorld(out.normal);
         out.shadingNormal = bent ? normalToWorld(shading) : out.normal;

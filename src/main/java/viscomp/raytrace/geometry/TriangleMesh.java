@@ -3,6 +3,7 @@ package viscomp.raytrace.geometry;
 import viscomp.raytrace.accel.RayCounters;
 import viscomp.raytrace.math.Bounds;
 import viscomp.raytrace.math.Ray;
+import viscomp.raytrace.math.Rounding;
 import viscomp.raytrace.math.Transform;
 import viscomp.raytrace.math.Vec3;
 
@@ -12,7 +13,8 @@ import viscomp.raytrace.math.Vec3;
  * contiguous run of memory and there is no object per triangle. Vertex normals (smooth shading) and
  * texture coordinates are optional; without texture coordinates a triangle's (s, t) are its barycentrics.
  * Degenerate triangles (zero area, or a corner that is not finite) are dropped when the mesh is made and
- * counted in {@link #droppedTriangles()}.
+ * counted in {@link #droppedTriangles()}. Each mesh tests its triangles with one {@link TriangleIntersector}
+ * (Moller-Trumbore unless {@link #withIntersector} chose the watertight test).
  */
 public final class TriangleMesh implements Shape {
     private final double[] corners;          // 9 per triangle: P0' P1' P2'
@@ -22,6 +24,7 @@ public final class TriangleMesh implements Shape {
     private final int triangleCount;
     private final int dropped;
     private final Bounds bounds;
+    private final TriangleIntersector intersector;
 
     /**
      * @param positions 3 per vertex (object space)
@@ -76,6 +79,31 @@ public final class TriangleMesh implements Shape {
         this.triangleCount = kept;
         this.dropped = n - kept;
         this.bounds = kept == 0 ? Bounds.EMPTY : new Bounds(new Vec3(minX, minY, minZ), new Vec3(maxX, maxY, maxZ));
+        this.intersector = TriangleIntersector.MOLLER_TRUMBORE;
+    }
+
+    /** The same triangles (sharing the arrays) tested with {@code test}. */
+    private TriangleMesh(TriangleMesh mesh, TriangleIntersector test) {
+        this.corners = mesh.corners;
+        this.vertexOfCorner = mesh.vertexOfCorner;
+        this.normals = mesh.normals;
+        this.uvs = mesh.uvs;
+        this.triangleCount = mesh.triangleCount;
+        this.dropped = mesh.dropped;
+        this.bounds = mesh.bounds;
+        this.intersector = test;
+    }
+
+    /** This mesh with its triangles tested by {@code test}. */
+    public TriangleMesh withIntersector(TriangleIntersector test) {
+        return test == intersector ? this : new TriangleMesh(this, test);
+    }
+
+    public TriangleIntersector intersector() { return intersector; }
+
+    @Override
+    public Shape withIntersectors(SphereIntersector sphereTest, TriangleIntersector triangleTest) {
+        return triangleTest == null ? this : withIntersector(triangleTest);
     }
 
     private static boolean isDegenerate(double[] p, int i0, int i1, int i2) {
@@ -112,7 +140,7 @@ public final class TriangleMesh implements Shape {
 
     @Override
     public boolean intersect(int k, Ray ray, double tMin, Hit hit) {
-        if (!MollerTrumbore.intersect(corners, 9 * k, ray, tMin, hit)) return false;
+        if (!intersector.intersect(corners, 9 * k, ray, tMin, hit)) return false;
         hit.primitive = k;
         return true;
     }
@@ -120,10 +148,20 @@ public final class TriangleMesh implements Shape {
     @Override
     public boolean intersectAll(Ray ray, double tMin, Hit hit, RayCounters counters) {
         boolean found = false;
-        for (int k = 0; k < triangleCount; k++) {
-            if (MollerTrumbore.intersect(corners, 9 * k, ray, tMin, hit)) {
-                hit.primitive = k;
-                found = true;
+        // One loop per test, so the hot loop calls the test directly.
+        if (intersector == TriangleIntersector.WATERTIGHT) {
+            for (int k = 0; k < triangleCount; k++) {
+                if (WatertightTriangle.intersect(corners, 9 * k, ray, tMin, hit)) {
+                    hit.primitive = k;
+                    found = true;
+                }
+            }
+        } else {
+            for (int k = 0; k < triangleCount; k++) {
+                if (MollerTrumbore.intersect(corners, 9 * k, ray, tMin, hit)) {
+                    hit.primitive = k;
+                    found = true;
+                }
             }
         }
         counters.primitiveTests += triangleCount;
@@ -158,6 +196,11 @@ public final class TriangleMesh implements Shape {
             }
         }
         out.set(point, geometric, s, t, dpds, dpdt);
+        // The barycentric point lies off the plane only by the rounding of b0 = 1 - b1 - b2, the products and the
+        // sums: a few ulps of the largest corner coordinate (pbrt bounds it by gamma_7 sum |b_i P_i|; 16 for the b's too).
+        double largest = 0;
+        for (int i = 0; i < 9; i++) largest = Math.max(largest, Math.abs(corners[o + i]));
+        out.error = Rounding.gamma(16) * largest;
         if (normals != null) {
             Vec3 n = new Vec3(
                     b0 * normals[3 * i0] + b1 * normals[3 * i1] + b2 * normals[3 * i2],

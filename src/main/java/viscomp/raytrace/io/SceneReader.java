@@ -22,6 +22,7 @@ import viscomp.raytrace.geometry.Shape;
 import viscomp.raytrace.geometry.Sphere;
 import viscomp.raytrace.geometry.SphereIntersector;
 import viscomp.raytrace.geometry.TransformedShape;
+import viscomp.raytrace.geometry.TriangleIntersector;
 import viscomp.raytrace.geometry.TriangleMesh;
 import viscomp.raytrace.io.YamlNode.YamlList;
 import viscomp.raytrace.io.YamlNode.YamlMap;
@@ -45,6 +46,7 @@ import viscomp.raytrace.scene.Antialiasing;
 import viscomp.raytrace.scene.CameraSpec;
 import viscomp.raytrace.scene.FilmEncoding;
 import viscomp.raytrace.scene.Fog;
+import viscomp.raytrace.scene.OriginOffset;
 import viscomp.raytrace.scene.Quantization;
 import viscomp.raytrace.scene.RenderSettings;
 import viscomp.raytrace.scene.Scene;
@@ -88,6 +90,7 @@ public final class SceneReader {
         private final Map<String, Material> materials = new LinkedHashMap<>();
         private final List<SceneObject> objects = new ArrayList<>();
         private SphereIntersector sphereForm = SphereIntersector.GEOMETRIC;
+        private TriangleIntersector triangleForm = TriangleIntersector.MOLLER_TRUMBORE;
         private FilmEncoding encoding = FilmEncoding.LINEAR;
         private long dropped;
 
@@ -139,6 +142,7 @@ public final class SceneReader {
         private RenderSettings settings(YamlMap r) {
             RenderSettings d = RenderSettings.defaults();
             sphereForm = r.getEnum("sphereIntersector", SphereIntersector.class, SphereIntersector.GEOMETRIC);
+            triangleForm = r.getEnum("triangleIntersector", TriangleIntersector.class, TriangleIntersector.MOLLER_TRUMBORE);
             try {
                 RenderSettings s = new RenderSettings(r.getInt("width", d.width()), r.getInt("height", d.height()),
                         r.getInt("samplesPerPixel", d.samplesPerPixel()), r.getEnum("antialiasing", Antialiasing.class, d.antialiasing()),
@@ -148,10 +152,11 @@ public final class SceneReader {
                         r.getColor("background", d.background()), r.getColor("ambientLight", d.ambientLight()),
                         r.getEnum("encoding", FilmEncoding.class, d.encoding()), r.getEnum("quantization", Quantization.class, d.quantization()),
                         r.getInt("wavelengthBands", d.wavelengthBands()), r.getInt("seed", (int) d.seed()),
-                        r.getBoolean("skipUnneeded", d.skipUnneeded()));
+                        r.getBoolean("skipUnneeded", d.skipUnneeded()),
+                        r.getEnum("originOffset", OriginOffset.class, d.originOffset()), r.getDouble("originEpsilon", d.originEpsilon()));
                 r.finish("render", Set.of("width", "height", "samplesPerPixel", "antialiasing", "adaptiveThreshold", "maxDepth", "minWeight",
                         "shading", "specularNeedsLitSide", "shadows", "background", "ambientLight", "encoding", "quantization",
-                        "wavelengthBands", "seed", "skipUnneeded", "sphereIntersector"));
+                        "wavelengthBands", "seed", "skipUnneeded", "sphereIntersector", "triangleIntersector", "originOffset", "originEpsilon"));
                 return s;
             } catch (IllegalArgumentException e) {
                 throw r.error("render: " + e.getMessage());
@@ -340,7 +345,7 @@ public final class SceneReader {
                                 uv[2 * i + 1] = st.get(1).asDouble("t");
                             }
                         }
-                        TriangleMesh mesh = new TriangleMesh(pos, new int[] {0, 1, 2}, null, uv, Transform.IDENTITY);
+                        TriangleMesh mesh = new TriangleMesh(pos, new int[] {0, 1, 2}, null, uv, Transform.IDENTITY).withIntersector(triangleForm);
                         if (mesh.triangleCount() == 0) dropped++;
                         else add(name, mesh, material);
                         s.finish("triangle", Set.of("vertices", "uvs", "material", "transform", "name"));
@@ -391,7 +396,8 @@ public final class SceneReader {
                 pm.finish("materials", byPart.keySet());
             }
             for (MeshData.Part part : data.parts()) {
-                TriangleMesh mesh = new TriangleMesh(data.positions(), part.triangles(), smooth ? data.normals() : null, data.uvs(), toWorld);
+                TriangleMesh mesh = new TriangleMesh(data.positions(), part.triangles(), smooth ? data.normals() : null, data.uvs(), toWorld)
+                        .withIntersector(triangleForm);
                 dropped += mesh.droppedTriangles();
                 if (mesh.triangleCount() == 0) continue;
                 Material m = part.materialName() != null && byPart.containsKey(part.materialName()) ? byPart.get(part.materialName()) : material;

@@ -34,6 +34,7 @@ public final class RayTracer {
     private final RenderSettings settings;
     private final SceneAnalysis analysis;
     private final WavelengthBands bands;
+    private final SecondaryRays secondaryRays;
 
     public RayTracer(Scene scene, Accelerator accelerator) {
         this.accelerator = accelerator;
@@ -44,6 +45,7 @@ public final class RayTracer {
         this.settings = scene.settings();
         this.analysis = SceneAnalysis.of(scene);
         this.bands = new WavelengthBands(settings.wavelengthBands());
+        this.secondaryRays = SecondaryRays.of(settings);
     }
 
     public SceneAnalysis analysis() { return analysis; }
@@ -93,6 +95,9 @@ public final class RayTracer {
         if (normal.dot(d) > 0) normal = geometricNormal;   // a bent normal facing away would light the back
         Vec3 toEye = d.negated();
         Vec3 point = surface.point;
+        // How far the point may be off its surface: secondary rays start beyond that (SecondaryRays).
+        double pointError = SecondaryRays.pointError(ray, hit.t, surface);
+        ctx.pointError = pointError;
 
         Color texel = Color.WHITE;
         if (m.texture() != null) {
@@ -107,7 +112,7 @@ public final class RayTracer {
         c = c.plus(directLight(m, m.diffuse().times(texel), point, normal, geometricNormal, toEye, ctx));
 
         if (depth < settings.maxDepth()) {
-            c = c.plus(reflectedAndRefracted(m, d, point, normal, geometricNormal, fromOutside, depth, weight, band, ctx));
+            c = c.plus(reflectedAndRefracted(m, d, point, pointError, normal, geometricNormal, fromOutside, depth, weight, band, ctx));
         } else if (m.isReflective() || m.isTransparent()) {
             counters.raysStoppedAtMaxDepth++;
         }
@@ -140,13 +145,14 @@ public final class RayTracer {
     /**
      * The slides' shadow test: "cast a ray from t to l_k. If this line segment intersects with any of the other
      * objects, t is in the shadow" and the light is ignored. Only occluders between the point and the light count.
+     * The ray starts off the surface ({@link SecondaryRays#spawn}, with the point's error bound {@code ctx.pointError}).
      */
     boolean isVisible(Vec3 point, Vec3 geometricNormal, LightSample light, TraceContext ctx) {
         // BEGIN SOLUTION
         // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-shadows) step 1: cast a shadow ray towards the light; is anything in between?");
-        Ray shadowRay = SecondaryRays.spawn(point, geometricNormal, light.direction);
+        Ray shadowRay = secondaryRays.spawn(point, ctx.pointError, geometricNormal, light.direction);
         ctx.counters.shadowRays++;
-        double length = SecondaryRays.shadowRayLength(light.distance);
+        double length = secondaryRays.shadowRayLength(light.distance);
         if (analysis.skipping()) {
             return !accelerator.anyHit(shadowRay, 0, length, ctx.shadowScratch, ctx.counters);   // stops at the first occluder
         }
@@ -160,7 +166,7 @@ public final class RayTracer {
      * and call raytrace(t, r') to obtain c_t." Returns k_r c_r + k_t c_t, or with Fresnel weighting
      * (k_r + k_t F) c_r + k_t (1 - F) c_t. Under total internal reflection all of k_t goes to reflection.
      */
-    private Color reflectedAndRefracted(Material m, Vec3 d, Vec3 point, Vec3 normal, Vec3 geometricNormal,
+    private Color reflectedAndRefracted(Material m, Vec3 d, Vec3 point, double pointError, Vec3 normal, Vec3 geometricNormal,
                                         boolean fromOutside, int depth, double weight, int band, TraceContext ctx) {
         RayCounters counters = ctx.counters;
         boolean skipping = analysis.skipping();
@@ -191,7 +197,7 @@ public final class RayTracer {
             if (skipping && childWeight < settings.minWeight()) {
                 counters.raysSkippedBelowWeight++;
             } else {
-                Ray reflectedRay = SecondaryRays.spawn(point, geometricNormal, Reflection.reflect(d, normal));
+                Ray reflectedRay = secondaryRays.spawn(point, pointError, geometricNormal, Reflection.reflect(d, normal));
                 counters.reflectionRays++;
                 c = c.plusWeighted(reflectWeight, raytrace(reflectedRay, depth + 1, childWeight, band, ctx));
             }
@@ -208,17 +214,17 @@ public final class RayTracer {
                     Color bandWeight = refractWeight.times(bands.weight(b));
                     if (dir == null) {
                         // This band is totally reflected while the others pass: its share goes to reflection.
-                        Ray reflectedRay = SecondaryRays.spawn(point, geometricNormal, Reflection.reflect(d, normal));
+                        Ray reflectedRay = secondaryRays.spawn(point, pointError, geometricNormal, Reflection.reflect(d, normal));
                         counters.reflectionRays++;
                         c = c.plusWeighted(bandWeight, raytrace(reflectedRay, depth + 1, childWeight, b, ctx));
                         continue;
                     }
-                    Ray bandRay = SecondaryRays.spawn(point, geometricNormal, dir);
+                    Ray bandRay = secondaryRays.spawn(point, pointError, geometricNormal, dir);
                     counters.refractionRays++;
                     c = c.plusWeighted(bandWeight, raytrace(bandRay, depth + 1, childWeight, b, ctx));
                 }
             } else {
-                Ray refractedRay = SecondaryRays.spawn(point, geometricNormal, refracted);
+                Ray refractedRay = secondaryRays.spawn(point, pointError, geometricNormal, refracted);
                 counters.refractionRays++;
                 c = c.plusWeighted(refractWeight, raytrace(refractedRay, depth + 1, childWeight, band, ctx));
             }

@@ -19,6 +19,8 @@ public final class TraceContext {
     final LightSample lightSample = new LightSample();
     /** Distance travelled from the eye to the hit at each recursion level (for the ray cones of texture filtering). */
     final double[] pathLength;
+    /** The error bound of the point being shaded (see {@link SecondaryRays#pointError}); set before its lights are sampled. */
+    double pointError;
     /** The angle (radians) one pixel's sample spans: a ray cone's spread. 0 turns texture filtering by footprint off. */
     public double pixelSpread;
 

@@ -12,13 +12,28 @@ import viscomp.raytrace.math.Color;
  *     k_t along the path, largest channel) is at least this: a contribution below 1/256 cannot change a byte
  * @param specularNeedsLitSide see {@link viscomp.raytrace.material.Phong#illuminate}
  * @param skipUnneeded the scene analysis: skip work the scene does not need (false casts every ray, to compare)
+ * @param originOffset how secondary rays start off their surface (see {@link OriginOffset})
+ * @param originEpsilon the distance of {@link OriginOffset#FIXED_EPSILON}, in scene units
  */
 public record RenderSettings(int width, int height, int samplesPerPixel, Antialiasing antialiasing, double adaptiveThreshold,
                              int maxDepth, double minWeight, ShadingModel shadingModel, boolean specularNeedsLitSide,
                              boolean shadows, Color background, Color ambientLight, FilmEncoding encoding,
-                             Quantization quantization, int wavelengthBands, long seed, boolean skipUnneeded) {
+                             Quantization quantization, int wavelengthBands, long seed, boolean skipUnneeded,
+                             OriginOffset originOffset, double originEpsilon) {
     public static final double DEFAULT_MIN_WEIGHT = 1.0 / 256;
     public static final int MAX_DEPTH_LIMIT = 64;
+    public static final OriginOffset DEFAULT_ORIGIN_OFFSET = OriginOffset.FIXED_EPSILON;
+    public static final double DEFAULT_ORIGIN_EPSILON = 1e-6;
+
+    /** The settings with the default origin offset (as before offsets were selectable). */
+    public RenderSettings(int width, int height, int samplesPerPixel, Antialiasing antialiasing, double adaptiveThreshold,
+                          int maxDepth, double minWeight, ShadingModel shadingModel, boolean specularNeedsLitSide,
+                          boolean shadows, Color background, Color ambientLight, FilmEncoding encoding,
+                          Quantization quantization, int wavelengthBands, long seed, boolean skipUnneeded) {
+        this(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide,
+                shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded,
+                DEFAULT_ORIGIN_OFFSET, DEFAULT_ORIGIN_EPSILON);
+    }
 
     public static RenderSettings defaults() {
         return new RenderSettings(640, 480, 1, Antialiasing.REGULAR, 0.1, 5, DEFAULT_MIN_WEIGHT, ShadingModel.PHONG, true,
@@ -35,36 +50,42 @@ public record RenderSettings(int width, int height, int samplesPerPixel, Antiali
         if (!(adaptiveThreshold >= 0) || !Double.isFinite(adaptiveThreshold)) throw new IllegalArgumentException("the adaptive threshold must be a number >= 0, not " + adaptiveThreshold);
         if (wavelengthBands < 1 || wavelengthBands > 64) throw new IllegalArgumentException("wavelength bands must be 1 to 64, not " + wavelengthBands);
         if (!background.isFinite() || !ambientLight.isFinite()) throw new IllegalArgumentException("background and ambient light must be finite colours");
+        if (originOffset == null) throw new IllegalArgumentException("an origin offset is needed (none, fixed-epsilon or error-bound)");
+        if (!(originEpsilon >= 0) || !Double.isFinite(originEpsilon)) throw new IllegalArgumentException("the origin epsilon must be a number >= 0, not " + originEpsilon);
     }
 
     /** k of the k x k grid. */
     public int samplesPerSide() { return (int) Math.round(Math.sqrt(samplesPerPixel)); }
 
     public RenderSettings withSize(int w, int h) {
-        return new RenderSettings(w, h, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded);
+        return new RenderSettings(w, h, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded, originOffset, originEpsilon);
     }
 
     public RenderSettings withSamples(int spp, Antialiasing aa) {
-        return new RenderSettings(width, height, spp, aa, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded);
+        return new RenderSettings(width, height, spp, aa, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded, originOffset, originEpsilon);
     }
 
     public RenderSettings withMaxDepth(int depth) {
-        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, depth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded);
+        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, depth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded, originOffset, originEpsilon);
     }
 
     public RenderSettings withMinWeight(double w) {
-        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, w, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded);
+        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, w, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded, originOffset, originEpsilon);
     }
 
     public RenderSettings withShadows(boolean on) {
-        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, on, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded);
+        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, on, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded, originOffset, originEpsilon);
     }
 
     public RenderSettings withSkipUnneeded(boolean on) {
-        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, on);
+        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, on, originOffset, originEpsilon);
+    }
+
+    public RenderSettings withOriginOffset(OriginOffset offset, double epsilon) {
+        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, shadingModel, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded, offset, epsilon);
     }
 
     public RenderSettings withShadingModel(ShadingModel model) {
-        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, model, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded);
+        return new RenderSettings(width, height, samplesPerPixel, antialiasing, adaptiveThreshold, maxDepth, minWeight, model, specularNeedsLitSide, shadows, background, ambientLight, encoding, quantization, wavelengthBands, seed, skipUnneeded, originOffset, originEpsilon);
     }
 }

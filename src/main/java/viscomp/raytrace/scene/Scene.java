@@ -3,6 +3,8 @@ package viscomp.raytrace.scene;
 import java.util.List;
 
 import viscomp.raytrace.geometry.Shape;
+import viscomp.raytrace.geometry.SphereIntersector;
+import viscomp.raytrace.geometry.TriangleIntersector;
 import viscomp.raytrace.light.Light;
 
 /**
@@ -21,4 +23,11 @@ public record Scene(String name, CameraSpec camera, RenderSettings settings, Lis
     public List<Shape> shapes() { return objects.stream().map(SceneObject::shape).toList(); }
 
     public Scene withSettings(RenderSettings s) { return new Scene(name, camera, s, objects, lights, fog, droppedTriangles); }
+
+    /** The same scene with its spheres tested by {@code sphereTest} and its triangles by {@code triangleTest} (null: unchanged). */
+    public Scene withIntersectors(SphereIntersector sphereTest, TriangleIntersector triangleTest) {
+        List<SceneObject> changed = objects.stream()
+                .map(o -> new SceneObject(o.name(), o.shape().withIntersectors(sphereTest, triangleTest), o.material())).toList();
+        return new Scene(name, camera, settings, changed, lights, fog, droppedTriangles);
+    }
 }
