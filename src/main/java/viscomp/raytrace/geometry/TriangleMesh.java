@@ -201,6 +201,12 @@ public final class TriangleMesh implements Shape {
         double largest = 0;
         for (int i = 0; i < 9; i++) largest = Math.max(largest, Math.abs(corners[o + i]));
         out.error = Rounding.gamma(16) * largest;
+        if (intersector == TriangleIntersector.MOLLER_TRUMBORE) {
+            // Moller-Trumbore's t = T.(E1 x E2) / det errs by about gamma_3 |T| |E1| |E2| / |E1 x E2| (|T| <= the longer
+            // edge): a ray leaving a sliver must start that far off for the test not to find the triangle again.
+            double l1 = e1.length(), l2 = e2.length();
+            out.error = Math.max(out.error, Rounding.gamma(8) * Math.max(l1, l2) * l1 * l2 / e1.cross(e2).length());
+        }
         if (normals != null) {
             Vec3 n = new Vec3(
                     b0 * normals[3 * i0] + b1 * normals[3 * i1] + b2 * normals[3 * i2],

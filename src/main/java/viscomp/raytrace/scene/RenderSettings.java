@@ -22,7 +22,7 @@ public record RenderSettings(int width, int height, int samplesPerPixel, Antiali
                              OriginOffset originOffset, double originEpsilon) {
     public static final double DEFAULT_MIN_WEIGHT = 1.0 / 256;
     public static final int MAX_DEPTH_LIMIT = 64;
-    public static final OriginOffset DEFAULT_ORIGIN_OFFSET = OriginOffset.FIXED_EPSILON;
+    public static final OriginOffset DEFAULT_ORIGIN_OFFSET = OriginOffset.ERROR_BOUND;
     public static final double DEFAULT_ORIGIN_EPSILON = 1e-6;
 
     /** The settings with the default origin offset (as before offsets were selectable). */
