@@ -9,6 +9,7 @@ import net.jqwik.api.Combinators;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import net.jqwik.api.Tag;
 
 import viscomp.raytrace.geometry.Hit;
 import viscomp.raytrace.geometry.Plane;
@@ -33,7 +34,11 @@ import viscomp.raytrace.scene.OriginOffset;
  * hit, or a hit at a finite t with tMin < t < tMax whose surface point, normal and error bound are finite
  * numbers (where the point itself is representable), and a secondary ray spawned there never throws and starts at a
  * finite point (unless the point lies within a few ulps of overflow).
+ *
+ * <p>Instructor-only ({@code hidden}): in the student skeleton these properties would run into the stubbed
+ * formulas, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
+@Tag("hidden")
 class HostileInputProperties {
     private static final List<Shape> SHAPES = shapes();
 

@@ -6,6 +6,7 @@ import net.jqwik.api.Arbitrary;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import net.jqwik.api.Tag;
 
 import viscomp.raytrace.TestScenes;
 import viscomp.raytrace.accel.BruteForce;
@@ -29,7 +30,11 @@ import viscomp.raytrace.scene.Scene;
  * 1e-14 + 4e-15 / cos(angle): a few ulps, more towards grazing incidence), and the
  * Fresnel split loses and gains nothing: a glass surface in a sky of colour 1 looks exactly 1, from above
  * (reflected F, refracted 1 - F) and from below (the same, or all of it reflected beyond the critical angle).
+ *
+ * <p>Instructor-only ({@code hidden}): in the student skeleton these properties would run into the stubbed
+ * formulas, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
+@Tag("hidden")
 class RefractionProperties {
     @Provide
     Arbitrary<Double> angles() {

@@ -4,6 +4,7 @@ import java.util.Random;
 
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
+import net.jqwik.api.Tag;
 
 import viscomp.raytrace.geometry.Sphere;
 import viscomp.raytrace.geometry.SphereIntersector;
@@ -18,7 +19,11 @@ import viscomp.raytrace.scene.OriginOffset;
  * offset: none may hit its own triangle again, with either triangle test. Spheres likewise (radius 1e-4..1e4, centre coordinates
  * 1e-8..1e8): no ray spawned outwards hits the sphere, none spawned inwards hits next to where it started.
  * Each try draws its numbers from a seed jqwik chooses, printed on failure.
+ *
+ * <p>Instructor-only ({@code hidden}): in the student skeleton these properties would run into the stubbed
+ * formulas, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
+@Tag("hidden")
 class ReintersectionProperties {
     private static final int SPAWNS = 100;
 

@@ -6,6 +6,7 @@ import net.jqwik.api.Combinators;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import net.jqwik.api.Tag;
 
 import viscomp.raytrace.geometry.SphereIntersector;
 import viscomp.raytrace.math.Ray;
@@ -23,7 +24,11 @@ import viscomp.raytrace.math.Vec3;
  * </ul>
  * (Measured over 200,000 random cases: at most 2.9 u (1 + ...) and 1.0 u |P0 - O|. The slides' forms need
  * u |P0 - O|^2 / r in place of the second bound: 1e7 times worse for a sphere of radius 1e-4 seen from 1e8.)
+ *
+ * <p>Instructor-only ({@code hidden}): in the student skeleton these properties would run into the stubbed
+ * formulas, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
+@Tag("hidden")
 class SpherePrecisionProperties {
     private static final double U = Math.ulp(1.0) / 2;
 

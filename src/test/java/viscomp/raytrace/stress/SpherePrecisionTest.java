@@ -96,13 +96,20 @@ class SpherePrecisionTest {
 
     @Test
     @Graded(lab = "raytrace-sphere", points = 2, hint = "Step 3: the precision-improved form's roots come from the stable quadratic; a ray from far away must still hit where the exact root says")
-    void thePrecisionImprovedFormFindsTheNearHitOfAFarRayToTheLastDigits() {
+    void thePrecisionImprovedFormFindsBothRootsToTheLastDigitsFarAwayAndCloseUp() {
         for (double x : new double[] {10, 1e4, 1e7}) {
             Ray ray = chapterRay(x);
             double expected = x - Math.sqrt(R * R - OFFSET * OFFSET);
             double t = SphereIntersector.PRECISION_IMPROVED.nearestHit(ray, Vec3.ZERO, R, 0, Double.POSITIVE_INFINITY);
             assertEquals(expected, t, 1e-9 * x, "a sphere of radius 0.1 at the origin, the ray from (-" + x + ", 0.095, 0) along +x: the first hit");
         }
+        // 1e-9 in front of a unit sphere, heading for its centre: the roots are 1e-9 and 2 + 1e-9, one tiny, one not.
+        // q must add two numbers of one sign; with the wrong sign it is a difference of two nearly equal numbers.
+        Ray close = new Ray(new Vec3(0, 0, 1 + 1e-9), new Vec3(0, 0, -1));
+        assertEquals(1e-9, SphereIntersector.PRECISION_IMPROVED.nearestHit(close, Vec3.ZERO, 1, 0, Double.POSITIVE_INFINITY), 1e-15,
+                "from (0, 0, 1 + 1e-9) towards the unit sphere's centre: the near hit");
+        assertEquals(2 + 1e-9, SphereIntersector.PRECISION_IMPROVED.nearestHit(close, Vec3.ZERO, 1, 1e-3, Double.POSITIVE_INFINITY), 1e-12,
+                "the same ray with tMin = 1e-3: the far hit, on the other side");
     }
 
     @Test
