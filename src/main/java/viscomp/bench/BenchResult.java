@@ -16,12 +16,14 @@ import org.knowm.xchart.internal.chartpart.Chart;
  * column), notes for the Markdown report, plots and images. Built with {@link #builder}.
  *
  * <p>Every CSV has the columns {@code config}, {@code millis} (median wall time of one run of that config),
- * then the declared columns in order (DESIGN.md). The first {@link Plot} is DIR/NAME.png.
+ * then the declared columns in order (DESIGN.md). The first {@link Plot} is DIR/NAME.png, unless the benchmark
+ * draws that figure itself (a chart with suffix "").
  */
 public final class BenchResult {
     /**
      * A column of numbers: {@code name} heads the CSV ({@code rmse}, {@code share_over_4}), {@code label}
-     * the Markdown table and plot axes ("RMSE (of 255)"), {@code decimals} how many digits both show.
+     * the Markdown table and plot axes ("RMSE (of 255)"), {@code decimals} how many digits both show (a negative
+     * -n: scientific notation with n digits, for numbers that span decades).
      */
     public record Column(String name, String label, int decimals) {
         public Column {
@@ -173,7 +175,7 @@ public final class BenchResult {
             return this;
         }
 
-        /** A chart the benchmark draws itself (any XChart chart), written as DIR/NAME-suffix.png. */
+        /** A chart the benchmark draws itself (any XChart chart), written as DIR/NAME-suffix.png (suffix "": DIR/NAME.png, the main figure). */
         public Builder chart(String suffix, Function<BenchResult, Chart<?, ?>> chart) {
             charts.put(suffix, chart);
             return this;
@@ -185,6 +187,11 @@ public final class BenchResult {
         }
 
         public BenchResult build() {
+            // NAME.png is the first plot, or a chart of the benchmark's own with suffix "" (then no plot may claim it).
+            if (charts.containsKey("")) {
+                if (plots.stream().anyMatch(p -> p.suffix().isEmpty())) throw new IllegalStateException(name + ": a plot and a chart both want " + name + ".png");
+                return new BenchResult(this);
+            }
             if (plots.isEmpty()) throw new IllegalStateException(name + ": the first plot is " + name + ".png; add one");
             if (!plots.get(0).suffix().isEmpty()) throw new IllegalStateException(name + ": the first plot must have suffix \"\"");
             return new BenchResult(this);

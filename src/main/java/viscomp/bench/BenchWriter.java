@@ -69,7 +69,9 @@ public final class BenchWriter {
         sb.append('\n');
         for (BenchResult.Row row : result.rows()) {
             sb.append(csvField(row.config())).append(',').append(number(row.timing().medianMillis(), 4));
-            for (BenchResult.Column c : result.columns()) sb.append(',').append(number(row.value(c.name()), Math.max(6, c.decimals())));
+            for (BenchResult.Column c : result.columns()) {
+                sb.append(',').append(number(row.value(c.name()), c.decimals() < 0 ? Math.min(-6, c.decimals()) : Math.max(6, c.decimals())));
+            }
             sb.append('\n');
         }
         return sb.toString();
@@ -93,7 +95,8 @@ public final class BenchWriter {
         }
         md.append('\n');
         for (String note : result.notes()) md.append(note.strip()).append("\n\n");
-        md.append("![").append(result.plots().get(0).title()).append("](").append(fileName(result, "")).append(")\n\n");
+        String mainTitle = result.plots().isEmpty() || !result.plots().get(0).suffix().isEmpty() ? result.title() : result.plots().get(0).title();
+        md.append("![").append(mainTitle).append("](").append(fileName(result, "")).append(")\n\n");
         md.append(String.format(Locale.ROOT,
                 "Ran on %s, %d cores, %s, %s, %s%s. Times are the median of %d runs after %d warm-up runs of each configuration.%n",
                 machine.cpu(), machine.cores(), machine.jvm(), machine.os(), machine.date(),
@@ -154,9 +157,11 @@ public final class BenchWriter {
         return s;
     }
 
+    /** {@code decimals} digits after the point; a negative count -n: scientific notation with n digits (1.23e-16 for -2). */
     private static String number(double v, int decimals) {
         if (Double.isNaN(v)) return "NaN";
         if (Double.isInfinite(v)) return v > 0 ? "inf" : "-inf";
+        if (decimals < 0) return String.format(Locale.ROOT, "%." + -decimals + "e", v);
         return String.format(Locale.ROOT, "%." + decimals + "f", v);
     }
 }

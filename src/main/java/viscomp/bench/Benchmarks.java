@@ -11,7 +11,10 @@ public final class Benchmarks {
     private Benchmarks() {}
 
     private static final List<Supplier<Benchmark>> ALL = List.of(
-            MipFiltersBenchmark::new);
+            MipFiltersBenchmark::new,
+            RtAntialiasBenchmark::new,
+            RtSpherePrecisionBenchmark::new,
+            ShadowMapsBenchmark::new);
 
     /** Fresh instances of every benchmark, in the order above. */
     public static List<Benchmark> all() {

@@ -103,8 +103,9 @@ public final class ShadowMapLab extends GlLab {
     private static final float[] BOX_COLOUR = {0.8f, 0.33f, 0.25f};
     private static final float[] SPHERE_COLOUR = {0.3f, 0.45f, 0.8f};
     private static final float[] SKY = {0.55f, 0.68f, 0.85f};
-    private static final int SPHERE_SLICES = 96;
-    private static final int SPHERE_STACKS = 48;
+    /** The spheres' tessellation (MeshData.sphere), public so that a renderer that checks this lab can draw the same triangles. */
+    public static final int SPHERE_SLICES = 96;
+    public static final int SPHERE_STACKS = 48;
 
     private ShadowMapScene scene = ShadowMapScene.standard();
     private Integer resolutionOverride; // set by a key or by code, until the mode changes; null = the mode's

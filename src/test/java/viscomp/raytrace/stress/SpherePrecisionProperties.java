@@ -8,6 +8,7 @@ import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
 import net.jqwik.api.Tag;
 
+import viscomp.bench.ExactSphere;
 import viscomp.raytrace.geometry.SphereIntersector;
 import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Vec3;

@@ -7,6 +7,7 @@ import java.util.Locale;
 
 import org.junit.jupiter.api.Test;
 
+import viscomp.bench.ExactSphere;
 import viscomp.grading.Graded;
 import viscomp.raytrace.geometry.SphereIntersector;
 import viscomp.raytrace.math.Ray;

@@ -1,4 +1,4 @@
-package viscomp.raytrace.stress;
+package viscomp.bench;
 
 import java.math.BigDecimal;
 import java.math.MathContext;
@@ -18,10 +18,10 @@ import viscomp.raytrace.math.Vec3;
  * @param halfChord t_hc = sqrt(discriminant) / (V.V), the half chord in units of t
  * @param lineDistance the distance of the line from the centre
  */
-record ExactSphere(int sign, double discriminant, double near, double far, double halfChord, double lineDistance) {
+public record ExactSphere(int sign, double discriminant, double near, double far, double halfChord, double lineDistance) {
     private static final MathContext DIGITS = new MathContext(60);
 
-    static ExactSphere of(Ray ray, Vec3 centre, double radius) {
+    public static ExactSphere of(Ray ray, Vec3 centre, double radius) {
         BigDecimal fx = exact(ray.origin().x()).subtract(exact(centre.x()));
         BigDecimal fy = exact(ray.origin().y()).subtract(exact(centre.y()));
         BigDecimal fz = exact(ray.origin().z()).subtract(exact(centre.z()));
@@ -48,10 +48,10 @@ record ExactSphere(int sign, double discriminant, double near, double far, doubl
                 root.divide(a, DIGITS).doubleValue(), lineDistance);
     }
 
-    boolean hits() { return sign > 0; }
+    public boolean hits() { return sign > 0; }
 
     /** The root a test with tMin = 0 should return: the near one if ahead, else the far one if ahead, else NaN. */
-    double firstAhead() {
+    public double firstAhead() {
         if (!hits()) return Double.NaN;
         if (near > 0) return near;
         return far > 0 ? far : Double.NaN;
