@@ -53,7 +53,8 @@ public final class ShadowMapsBenchmark implements Benchmark {
     private static final String NOTE = "Columns: acne is a lit pixel the shadow map shadows (the surface shadows itself: the bias is too small "
             + "for the map's texel size); a leak is a shadowed pixel shown lit (the bias is so large that the shadow comes loose from its "
             + "caster: peter panning, here at the thin wall's foot). Beside this report: `shadow-maps-exact.png` (the ray tracer's answer: "
-            + "white lit, black shadowed, red no surface) and `shadow-maps-best.png` (the GL mask with the fewest wrong pixels).";
+            + "white lit, black shadowed, red no surface), `shadow-maps-best.png` (the GL mask with the fewest wrong pixels) and "
+            + "`shadow-maps-diff-default.png` (where the lab's default, 2048 with bias 0.02, is wrong: red; dark blue: not compared).";
 
     @Override
     public String name() {
@@ -140,6 +141,7 @@ public final class ShadowMapsBenchmark implements Benchmark {
                 .column("rmse", "RMSE of the mask (of 255)", 2)
                 .column("silhouette_pixels", "pixels where only one sees a surface", 0);
         List<Double> wrongShares = new ArrayList<>();
+        Map<Config, Mask> comparedMasks = new LinkedHashMap<>();
         for (Config c : configs) {
             BufferedImage mask = masks.get(c);
             long silhouette = 0, acne = 0, leaks = 0;
@@ -158,6 +160,7 @@ public final class ShadowMapsBenchmark implements Benchmark {
                 }
             }
             Mask comparedOnly = Mask.of(width, height, (x, y) -> excluded[y * width + x]);
+            comparedMasks.put(c, comparedOnly);
             Metrics.Report r = Metrics.compare(exactImage, mask, comparedOnly, 127);
             double n = Math.max(1, r.pixels());
             Timing t = timings.get(c.id());
@@ -180,6 +183,9 @@ public final class ShadowMapsBenchmark implements Benchmark {
         int best = 0;
         for (int i = 1; i < configs.size(); i++) if (wrongShares.get(i) < wrongShares.get(best)) best = i;
         result.image("best", masks.get(configs.get(best)));
+        // Where the lab's own default (2048, bias 0.02, no PCF) is wrong: red over 1/2 off, dark blue not compared.
+        Config labDefault = new Config(ShadowMapLab.DEFAULT_SETTINGS.resolution(), ShadowMapLab.DEFAULT_SETTINGS.bias(), ShadowMapLab.DEFAULT_SETTINGS.pcf());
+        if (masks.containsKey(labDefault)) result.image("diff-default", Metrics.diffImage(exactImage, masks.get(labDefault), comparedMasks.get(labDefault), 127));
         result.note(NOTE + " The fewest wrong pixels: " + configs.get(best).id() + ".");
         return result.build();
     }

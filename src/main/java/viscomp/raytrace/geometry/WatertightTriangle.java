@@ -46,16 +46,15 @@ public final class WatertightTriangle {
             ky = swap;
         }
         if (!(vz != 0) || !Double.isFinite(1 / vz)) return false;   // a direction of length 0 (or NaN) hits nothing
-        // Step 2: the shear that makes the ray the +z axis.
+        // Step 2: the shear that makes the ray the +z axis; corners relative to the ray's origin, axes renamed.
         double sx = component(dx, dy, dz, kx) / vz, sy = component(dx, dy, dz, ky) / vz, sz = 1 / vz;
         double ox = ray.origin().x(), oy = ray.origin().y(), oz = ray.origin().z();
-        double aX = corners[offset] - ox, aY = corners[offset + 1] - oy, aZ = corners[offset + 2] - oz;
-        double bX = corners[offset + 3] - ox, bY = corners[offset + 4] - oy, bZ = corners[offset + 5] - oz;
-        double cX = corners[offset + 6] - ox, cY = corners[offset + 7] - oy, cZ = corners[offset + 8] - oz;
-        double az0 = component(aX, aY, aZ, kz), bz0 = component(bX, bY, bZ, kz), cz0 = component(cX, cY, cZ, kz);
-        double ax1 = component(aX, aY, aZ, kx) - sx * az0, ay1 = component(aX, aY, aZ, ky) - sy * az0;
-        double bx1 = component(bX, bY, bZ, kx) - sx * bz0, by1 = component(bX, bY, bZ, ky) - sy * bz0;
-        double cx1 = component(cX, cY, cZ, kx) - sx * cz0, cy1 = component(cX, cY, cZ, ky) - sy * cz0;
+        double oKx = component(ox, oy, oz, kx), oKy = component(ox, oy, oz, ky), oKz = component(ox, oy, oz, kz);
+        int a = offset, b = offset + 3, c = offset + 6;
+        double az0 = corners[a + kz] - oKz, bz0 = corners[b + kz] - oKz, cz0 = corners[c + kz] - oKz;
+        double ax1 = corners[a + kx] - oKx - sx * az0, ay1 = corners[a + ky] - oKy - sy * az0;
+        double bx1 = corners[b + kx] - oKx - sx * bz0, by1 = corners[b + ky] - oKy - sy * bz0;
+        double cx1 = corners[c + kx] - oKx - sx * cz0, cy1 = corners[c + ky] - oKy - sy * cz0;
         // Step 3: the edge functions (twice the signed areas of the sub-triangles seen from the ray).
         double u = cx1 * by1 - cy1 * bx1;
         double v = ax1 * cy1 - ay1 * cx1;
