@@ -5,12 +5,17 @@ import net.jqwik.api.Arbitrary;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import net.jqwik.api.Tag;
 
 /**
  * Whatever the coordinates, derivatives and bias (huge, tiny, negative, NaN, infinite), a lookup returns a
  * blend of the texture's texels and the border colour: every channel lies between the smallest and the
  * largest value those hold, and no index ever leaves the texture.
+ *
+ * <p>Instructor-only ({@code hidden}): in the student skeleton these properties would run into the stubbed
+ * sampler steps, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
+@Tag("hidden")
 class SamplerPropertiesTest {
     private static final Image TEXTURE = MipPyramidTest.random(13, 6, 9);
     private static final MipPyramid PYRAMID = MipPyramid.build(TEXTURE, PyramidFilter.LANCZOS3, WrapMode.REPEAT);
