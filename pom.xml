@@ -192,10 +192,10 @@
     </plugins>
   </build>
 
-  <!-- JMH microbenchmarks of the accelerators' kernels (README, "Acceleration"): src/jmh/java joins the
-       sources only in this profile, so the normal build, the tests and the runnable jar are unaffected.
-       mvn -q -B -Pjmh -DskipTests package && java -cp target/viscomp-labs.jar org.openjdk.jmh.Main viscomp.raytrace.accel -->
   <profiles>
+    <!-- JMH microbenchmarks (src/jmh/java): mvn -Pjmh compile, then run org.openjdk.jmh.Main on the test
+         class path (README, "Accuracy"), or mvn -Pjmh -DskipTests package and run it from the jar (README,
+         "Acceleration"). Only in this profile, so the normal build, the tests and the jar are unaffected. -->
     <profile>
       <id>jmh</id>
       <dependencies>
@@ -208,7 +208,6 @@
           <groupId>org.openjdk.jmh</groupId>
           <artifactId>jmh-generator-annprocess</artifactId>
           <version>${jmh.version}</version>
-          <scope>provided</scope>
         </dependency>
       </dependencies>
       <build>
@@ -223,7 +222,9 @@
                 <phase>generate-sources</phase>
                 <goals><goal>add-source</goal></goals>
                 <configuration>
-                  <sources><source>src/jmh/java</source></sources>
+                  <sources>
+                    <source>src/jmh/java</source>
+                  </sources>
                 </configuration>
               </execution>
             </executions>

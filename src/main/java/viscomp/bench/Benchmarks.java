@@ -12,6 +12,9 @@ public final class Benchmarks {
 
     private static final List<Supplier<Benchmark>> ALL = List.of(
             MipFiltersBenchmark::new,
+            RtAntialiasBenchmark::new,
+            RtSpherePrecisionBenchmark::new,
+            ShadowMapsBenchmark::new,
             AccelBenchmark::new);
 
     /** Fresh instances of every benchmark, in the order above. */

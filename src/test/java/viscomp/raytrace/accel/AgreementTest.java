@@ -17,6 +17,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 
 import viscomp.raytrace.geometry.Hit;
 import viscomp.raytrace.geometry.Shape;
+import viscomp.raytrace.geometry.TriangleIntersector;
 import viscomp.raytrace.geometry.TriangleMesh;
 import viscomp.raytrace.math.Bounds;
 import viscomp.raytrace.math.Ray;
@@ -25,8 +26,9 @@ import viscomp.raytrace.math.Vec3;
 
 /**
  * Every accelerator returns exactly brute force's hits: for random rays over the bunny, the teapot, the Cornell
- * box, random triangle soups (slivers, needles, tiny, flat, huge, duplicated and degenerate triangles) and a
- * scene of every shape (spheres, a plane, a quad, an ellipsoid, instances), the same closest t (compared with
+ * box, random triangle soups (slivers, needles, tiny, flat, huge, duplicated and degenerate triangles), a
+ * scene of every shape (spheres, a plane, a quad, an ellipsoid, instances), and the teapot and a soup with the
+ * watertight triangle test, the same closest t (compared with
  * ==, no tolerance), shape, primitive and barycentrics (for the shapes that record them); and any-hit agrees: something is hit below infinity
  * exactly when a closest hit exists, something below nextUp(t) but nothing below t itself.
  *
@@ -75,10 +77,17 @@ class AgreementTest {
                 Case.of("teapot", AccelScenes.mesh("teapot.obj"), 4000),
                 Case.of("cornell box", AccelScenes.mesh("cornell_box.obj"), 6000),
                 Case.of("soup", List.of(AccelScenes.soup(11, 3000)), 6000),
-                Case.of("mixed shapes and instances", AccelScenes.mixed(5), 6000));
+                Case.of("mixed shapes and instances", AccelScenes.mixed(5), 6000),
+                // The structures call the mesh's own test, whichever form it uses.
+                Case.of("teapot, watertight triangle test", watertight(AccelScenes.mesh("teapot.obj")), 3000),
+                Case.of("soup, watertight triangle test", watertight(List.of(AccelScenes.soup(12, 3000))), 4000));
         List<Arguments> args = new ArrayList<>();
         for (Case c : scenes) for (Structure s : STRUCTURES) args.add(Arguments.of(s, c));
         return args.stream();
+    }
+
+    static List<Shape> watertight(List<Shape> shapes) {
+        return shapes.stream().map(s -> (Shape) ((TriangleMesh) s).withIntersector(TriangleIntersector.WATERTIGHT)).toList();
     }
 
     @ParameterizedTest(name = "{0} on {1}")
