@@ -71,18 +71,44 @@ class AgreementTest {
         public String toString() { return scene; }
     }
 
+    /**
+     * A scene by name, its rays and brute force's answers computed when the first structure needs them (inside
+     * a test, so that a stub the scene runs into, as in the student skeleton, is that test's outcome and not
+     * an error of the whole parameterized test), then shared by the other structures.
+     */
+    static final class LazyCase {
+        private final String name;
+        private final java.util.function.Supplier<Case> make;
+        private Case made;
+
+        LazyCase(String name, java.util.function.Supplier<Case> make) {
+            this.name = name;
+            this.make = make;
+        }
+
+        synchronized Case get() {
+            if (made == null) made = make.get();
+            return made;
+        }
+
+        @Override
+        public String toString() { return name; }
+    }
+
     static Stream<Arguments> cases() {
-        List<Case> scenes = List.of(
-                Case.of("bunny", AccelScenes.mesh("bunny.off"), 1500),
-                Case.of("teapot", AccelScenes.mesh("teapot.obj"), 4000),
-                Case.of("cornell box", AccelScenes.mesh("cornell_box.obj"), 6000),
-                Case.of("soup", List.of(AccelScenes.soup(11, 3000)), 6000),
-                Case.of("mixed shapes and instances", AccelScenes.mixed(5), 6000),
+        List<LazyCase> scenes = List.of(
+                new LazyCase("bunny", () -> Case.of("bunny", AccelScenes.mesh("bunny.off"), 1500)),
+                new LazyCase("teapot", () -> Case.of("teapot", AccelScenes.mesh("teapot.obj"), 4000)),
+                new LazyCase("cornell box", () -> Case.of("cornell box", AccelScenes.mesh("cornell_box.obj"), 6000)),
+                new LazyCase("soup", () -> Case.of("soup", List.of(AccelScenes.soup(11, 3000)), 6000)),
+                new LazyCase("mixed shapes and instances", () -> Case.of("mixed shapes and instances", AccelScenes.mixed(5), 6000)),
                 // The structures call the mesh's own test, whichever form it uses.
-                Case.of("teapot, watertight triangle test", watertight(AccelScenes.mesh("teapot.obj")), 3000),
-                Case.of("soup, watertight triangle test", watertight(List.of(AccelScenes.soup(12, 3000))), 4000));
+                new LazyCase("teapot, watertight triangle test",
+                        () -> Case.of("teapot, watertight triangle test", watertight(AccelScenes.mesh("teapot.obj")), 3000)),
+                new LazyCase("soup, watertight triangle test",
+                        () -> Case.of("soup, watertight triangle test", watertight(List.of(AccelScenes.soup(12, 3000))), 4000)));
         List<Arguments> args = new ArrayList<>();
-        for (Case c : scenes) for (Structure s : STRUCTURES) args.add(Arguments.of(s, c));
+        for (LazyCase c : scenes) for (Structure s : STRUCTURES) args.add(Arguments.of(s, c));
         return args.stream();
     }
 
@@ -92,7 +118,8 @@ class AgreementTest {
 
     @ParameterizedTest(name = "{0} on {1}")
     @MethodSource("cases")
-    void everyStructureReturnsBruteForcesHitsAndAnyHitAgrees(Structure structure, Case scene) {
+    void everyStructureReturnsBruteForcesHitsAndAnyHitAgrees(Structure structure, LazyCase lazy) {
+        Case scene = lazy.get();
         Accelerator accel = structure.build().apply(scene.shapes());
         assertEquals(new BruteForce(scene.shapes()).primitiveCount(), accel.primitiveCount(), "primitive count");
         RayCounters counters = new RayCounters();
