@@ -1,11 +1,19 @@
 package viscomp.grading;
 
+import java.io.IOException;
 import java.io.PrintStream;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.stream.Stream;
+
+import javax.xml.parsers.DocumentBuilderFactory;
+
+import org.w3c.dom.Element;
+import org.w3c.dom.NodeList;
 
 import viscomp.BadInputException;
 
@@ -16,11 +24,17 @@ import viscomp.BadInputException;
  * or the test does not check the student's step.
  *
  * <p>{@code java -cp target/viscomp-labs.jar viscomp.grading.HonestyCheck --project target/grading/results.json
- * --skeleton SKELETON/target/grading/results.json}; exit code 0 honest, 1 not, 2 a file is missing or malformed.
- * CI ({@code .ci/run}) runs it after the skeleton's graded tests.
+ * --skeleton SKELETON/target/grading/results.json [--skeleton-reports SKELETON/target/surefire-reports]}; exit code
+ * 0 honest, 1 not, 2 a file is missing or malformed. With {@code --skeleton-reports} it also reads the skeleton's
+ * Surefire reports: a test that fails there and is not graded (its failure is not a {@link GradedTestFailure})
+ * breaks for no step of the student's instead of being skipped as "not done yet", and is a problem too.
+ * CI ({@code .ci/run}) runs it after the skeleton's tests.
  */
 public final class HonestyCheck {
     private HonestyCheck() {}
+
+    /** {@link GradedTestFailure}'s name, as a string: the jar that runs this check carries no JUnit classes. */
+    static final String GRADED_FAILURE = "viscomp.grading.GradedTestFailure";
 
     /** What the check found: problems (empty when honest) and a summary. */
     public record Verdict(List<String> problems, List<String> summary) {
@@ -68,18 +82,56 @@ public final class HonestyCheck {
         return new Verdict(problems, summary);
     }
 
+    /**
+     * The tests of Surefire's {@code TEST-*.xml} reports in {@code dir} that failed or errored with anything but a
+     * {@link GradedTestFailure}, as "Class.method: type: message".
+     */
+    public static List<String> ungradedFailures(Path dir) {
+        List<String> found = new ArrayList<>();
+        List<Path> reports;
+        try (Stream<Path> files = Files.list(dir)) {
+            reports = files.filter(f -> f.getFileName().toString().matches("TEST-.*\\.xml")).sorted().toList();
+        } catch (IOException e) {
+            throw new BadInputException(dir + ": cannot list the Surefire reports: " + e.getMessage());
+        }
+        if (reports.isEmpty()) throw new BadInputException(dir + ": no Surefire reports (TEST-*.xml)");
+        for (Path report : reports) {
+            NodeList cases;
+            try {
+                cases = DocumentBuilderFactory.newInstance().newDocumentBuilder().parse(report.toFile()).getElementsByTagName("testcase");
+            } catch (Exception e) {
+                throw new BadInputException(report + ": not a Surefire report: " + e.getMessage());
+            }
+            for (int i = 0; i < cases.getLength(); i++) {
+                Element testCase = (Element) cases.item(i);
+                for (String kind : List.of("failure", "error")) {
+                    NodeList problems = testCase.getElementsByTagName(kind);
+                    for (int j = 0; j < problems.getLength(); j++) {
+                        Element problem = (Element) problems.item(j);
+                        if (GRADED_FAILURE.equals(problem.getAttribute("type"))) continue;
+                        found.add(testCase.getAttribute("classname") + "." + testCase.getAttribute("name") + ": "
+                                + problem.getAttribute("type") + ": " + firstLine(problem.getAttribute("message")));
+                    }
+                }
+            }
+        }
+        return found;
+    }
+
     static String firstLine(String text) {
         return text == null ? "" : text.lines().findFirst().orElse("");
     }
 
     /** Runs the check and returns the exit code. */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        Path project = null, skeleton = null;
+        Path project = null, skeleton = null, reports = null;
         for (int i = 0; i < args.length; i++) {
             if (args[i].equals("--project") && i + 1 < args.length) project = Path.of(args[++i]);
             else if (args[i].equals("--skeleton") && i + 1 < args.length) skeleton = Path.of(args[++i]);
+            else if (args[i].equals("--skeleton-reports") && i + 1 < args.length) reports = Path.of(args[++i]);
             else {
-                err.println("usage: HonestyCheck --project PROJECT/target/grading/results.json --skeleton SKELETON/target/grading/results.json");
+                err.println("usage: HonestyCheck --project PROJECT/target/grading/results.json --skeleton SKELETON/target/grading/results.json"
+                        + " [--skeleton-reports SKELETON/target/surefire-reports]");
                 return 2;
             }
         }
@@ -95,13 +147,20 @@ public final class HonestyCheck {
                 return 1;
             }
             verdict = check(full, student);
+            if (reports != null) {
+                for (String f : ungradedFailures(reports)) {
+                    verdict.problems().add("fails on the skeleton but is not graded: " + f + " (a test that is not graded must"
+                            + " pass there or be skipped as not done yet: let the stub's exception reach the test)");
+                }
+            }
         } catch (BadInputException e) {
             err.println("honesty: error: " + e.getMessage());
             return 2;
         }
         for (String s : verdict.summary()) out.println("honesty: " + s);
         if (verdict.honest()) {
-            out.println("honesty: passed: full marks on the project, and every graded test scores 0 on the skeleton");
+            out.println("honesty: passed: full marks on the project, and every graded test scores 0 on the skeleton"
+                    + (reports == null ? "" : ", where no other test fails"));
             return 0;
         }
         err.println("honesty: FAILED:");

@@ -92,4 +92,41 @@ class HonestyCheckTest {
         assertEquals(0, code, out.toString(StandardCharsets.UTF_8));
         assertTrue(out.toString(StandardCharsets.UTF_8).contains("honesty: passed"));
     }
+
+    static final String REPORT = """
+            <?xml version="1.0" encoding="UTF-8"?>
+            <testsuite name="viscomp.X" tests="3" failures="1" errors="1" skipped="0">
+              <testcase name="graded" classname="viscomp.X"><failure message="expected &lt;1&gt; but was: 2 (a &gt; b)" type="viscomp.grading.GradedTestFailure">...</failure></testcase>
+              <testcase name="passes" classname="viscomp.X"/>
+              <testcase name="breaks(Case)" classname="viscomp.Y"><error message="Ray tracer (raytrace-triangle) step 1: ...&#10;second line" type="java.lang.UnsupportedOperationException">...</error></testcase>
+            </testsuite>
+            """;
+
+    @Test
+    void theGradedFailuresNameIsTheClasssName() {
+        assertEquals(GradedTestFailure.class.getName(), HonestyCheck.GRADED_FAILURE);
+    }
+
+    @Test
+    void aTestThatFailsOnTheSkeletonWithoutBeingGradedIsNamedFromTheReports() throws Exception {
+        java.nio.file.Files.writeString(dir.resolve("TEST-viscomp.X.xml"), REPORT.strip());
+        java.nio.file.Files.writeString(dir.resolve("viscomp.X.txt"), "not a report");
+        assertEquals(List.of("viscomp.Y.breaks(Case): java.lang.UnsupportedOperationException: Ray tracer (raytrace-triangle) step 1: ..."),
+                HonestyCheck.ungradedFailures(dir));
+    }
+
+    @Test
+    void theCommandFailsWhenTheSkeletonsReportsShowAnUngradedFailure() throws Exception {
+        Path reports = java.nio.file.Files.createDirectories(dir.resolve("reports"));
+        java.nio.file.Files.writeString(reports.resolve("TEST-viscomp.X.xml"), REPORT.strip());
+        Path project = dir.resolve("project.json"), skeleton = dir.resolve("skeleton.json");
+        FULL.write(project);
+        results(test("wrap-modes: WrapModesLabTest.repeats", 0, 2, "not-done"), test("raytrace-sphere: SphereTest.hits", 0, 3, "failed")).write(skeleton);
+        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+        int code = HonestyCheck.run(new String[] {"--project", project.toString(), "--skeleton", skeleton.toString(),
+                "--skeleton-reports", reports.toString()}, new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
+        String e = err.toString(StandardCharsets.UTF_8);
+        assertEquals(1, code, e);
+        assertTrue(e.contains("fails on the skeleton but is not graded: viscomp.Y.breaks(Case)"), e);
+    }
 }
