@@ -1,11 +1,10 @@
 package viscomp.bench;
 
+import static viscomp.testing.Cli.run;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.HashMap;
@@ -15,24 +14,16 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import viscomp.cli.Main;
+import viscomp.testing.Cli;
 
 /** {@code bench} through the command line, and the quick mip-filters run's numbers. */
 class BenchCommandTest {
     @TempDir
     Path dir;
 
-    record Result(int code, String out, String err) {}
-
-    static Result run(String... args) {
-        StringWriter out = new StringWriter(), err = new StringWriter();
-        int code = Main.run(args, new PrintWriter(out), new PrintWriter(err));
-        return new Result(code, out.toString(), err.toString());
-    }
-
     @Test
     void anUnknownBenchmarkIsBadInputListingTheKnownOnes() {
-        Result r = run("bench", "no-such-bench", "--out", dir.toString());
+        Cli.Result r = run("bench", "no-such-bench", "--out", dir.toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("no-such-bench") && r.err().contains("mip-filters"), r.err());
         assertTrue(run("bench", "--list").out().contains("mip-filters"));
@@ -40,7 +31,7 @@ class BenchCommandTest {
 
     @Test
     void fewerThanFiveRunsOrNoOutputFolderIsBadInput() {
-        Result r = run("bench", "mip-filters", "--out", dir.toString(), "--runs", "3");
+        Cli.Result r = run("bench", "mip-filters", "--out", dir.toString(), "--runs", "3");
         assertEquals(2, r.code());
         assertTrue(r.err().contains("--runs 3"), r.err());
         assertEquals(2, run("bench", "mip-filters").code(), "no --out");
@@ -50,7 +41,7 @@ class BenchCommandTest {
     @Test
     void quickMipFiltersWritesItsFilesAndTheFiltersRankAsTheyShould() throws Exception {
         Path out = dir.resolve("bench");
-        Result r = run("bench", "mip-filters", "--out", out.toString(), "--quick", "--runs", "5", "--warmups", "1");
+        Cli.Result r = run("bench", "mip-filters", "--out", out.toString(), "--quick", "--runs", "5", "--warmups", "1");
         assertEquals(0, r.code(), r.err() + r.out());
         for (String f : new String[] {"mip-filters.csv", "mip-filters.md", "mip-filters.png", "mip-filters-over4.png", "mip-filters-frames.png"}) {
             assertTrue(Files.size(out.resolve(f)) > 0, f);

@@ -1,32 +1,24 @@
 package viscomp.cli;
 
+import static viscomp.testing.Cli.run;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import viscomp.testing.Cli;
 
 class CommandLineTest {
     @TempDir
     Path dir;
 
-    record Result(int code, String out, String err) {}
-
-    static Result run(String... args) {
-        StringWriter out = new StringWriter(), err = new StringWriter();
-        int code = Main.run(args, new PrintWriter(out), new PrintWriter(err));
-        return new Result(code, out.toString(), err.toString());
-    }
-
     @Test
     void labsListsEveryLabWithItsModes() {
-        Result r = run("labs");
+        Cli.Result r = run("labs");
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().contains("textured-quad") && r.out().contains("texture-object"), r.out());
         assertTrue(r.out().contains("vertex-colours"), "modes are listed: " + r.out());
@@ -35,7 +27,7 @@ class CommandLineTest {
     @Test
     void anUnknownLabIsBadInputNamingTheKnownOnes() {
         Path png = dir.resolve("x.png");
-        Result r = run("snapshot", "no-such-lab", "--out", png.toString());
+        Cli.Result r = run("snapshot", "no-such-lab", "--out", png.toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("no-such-lab") && r.err().contains("textured-quad"), r.err());
         assertFalse(r.err().contains("\tat "), "no stack trace without --verbose: " + r.err());
@@ -44,7 +36,7 @@ class CommandLineTest {
 
     @Test
     void anUnknownModeIsBadInputNamingTheValidOnes() {
-        Result r = run("snapshot", "textured-quad", "--mode", "sideways", "--out", dir.resolve("x.png").toString());
+        Cli.Result r = run("snapshot", "textured-quad", "--mode", "sideways", "--out", dir.resolve("x.png").toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("sideways") && r.err().contains("vertex-colours"), r.err());
     }
@@ -52,7 +44,7 @@ class CommandLineTest {
     @Test
     void aMissingTextureIsBadInputNamingTheFileAndLeavesNoOutput() {
         Path png = dir.resolve("x.png");
-        Result r = run("snapshot", "textured-quad", "--texture", "nowhere/Day.png", "--out", png.toString());
+        Cli.Result r = run("snapshot", "textured-quad", "--texture", "nowhere/Day.png", "--out", png.toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("nowhere/Day.png"), r.err());
         assertEquals(1, r.err().strip().lines().count(), "one line: " + r.err());
@@ -61,7 +53,7 @@ class CommandLineTest {
 
     @Test
     void aMalformedSizeIsBadInput() {
-        Result r = run("snapshot", "textured-quad", "--size", "12by3", "--out", dir.resolve("x.png").toString());
+        Cli.Result r = run("snapshot", "textured-quad", "--size", "12by3", "--out", dir.resolve("x.png").toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("12by3"), r.err());
     }

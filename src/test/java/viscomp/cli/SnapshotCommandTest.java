@@ -17,6 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 
 import viscomp.gl.GlExtension;
 import viscomp.gl.Shaders;
+import viscomp.testing.Cli;
 
 /** The snapshot command end to end (it makes its own GL context, as the jar does). */
 @ExtendWith(GlExtension.class)
@@ -32,7 +33,7 @@ class SnapshotCommandTest {
     @Test
     void snapshotWritesAPngOfTheRequestedSize() throws Exception {
         Path png = dir.resolve("q.png");
-        CommandLineTest.Result r = CommandLineTest.run("snapshot", "textured-quad", "--size", "200x100", "--out", png.toString());
+        Cli.Result r = Cli.run("snapshot", "textured-quad", "--size", "200x100", "--out", png.toString());
         assertEquals(0, r.code(), r.err());
         BufferedImage image = ImageIO.read(png.toFile());
         assertEquals(200, image.getWidth());
@@ -46,7 +47,7 @@ class SnapshotCommandTest {
         Files.writeString(shaders.resolve("textured-quad/quad.frag"),
                 "#version 330 core\nout vec4 fColor;\nvoid main()\n{\n    fColor = nonsense;\n}\n");
         Path png = dir.resolve("q.png");
-        CommandLineTest.Result r = CommandLineTest.run("snapshot", "textured-quad", "--shaders", shaders.toString(), "--out", png.toString());
+        Cli.Result r = Cli.run("snapshot", "textured-quad", "--shaders", shaders.toString(), "--out", png.toString());
         assertEquals(2, r.code(), r.err());
         assertTrue(r.err().contains("shaders/textured-quad/quad.frag:5"), "file and line: " + r.err());
         assertFalse(Files.exists(png));
@@ -58,7 +59,7 @@ class SnapshotCommandTest {
         for (viscomp.gl.GlLab lab : viscomp.texture.Labs.all()) {
             if (!lab.acceptsTextureFile()) continue;
             Path png = dir.resolve(lab.name() + ".png");
-            CommandLineTest.Result r = CommandLineTest.run("snapshot", lab.name(), "--texture", bad.toString(), "--out", png.toString());
+            Cli.Result r = Cli.run("snapshot", lab.name(), "--texture", bad.toString(), "--out", png.toString());
             assertEquals(2, r.code(), lab.name() + ": " + r.err());
             assertTrue(r.err().contains("broken.png"), lab.name() + " names the file: " + r.err());
             assertFalse(Files.exists(png), lab.name() + " leaves no output");

@@ -1,13 +1,12 @@
 package viscomp.raytrace;
 
+import static viscomp.testing.Cli.run;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -19,20 +18,12 @@ import org.junit.jupiter.api.io.TempDir;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 
-import viscomp.cli.Main;
+import viscomp.testing.Cli;
 
 /** {@code render SCENE ... --out F.png --stats S.json}: the command-line contract of DESIGN.md. */
 class RenderCommandTest {
     @TempDir
     Path dir;
-
-    record Result(int code, String out, String err) {}
-
-    static Result run(String... args) {
-        StringWriter out = new StringWriter(), err = new StringWriter();
-        int code = Main.run(args, new PrintWriter(out), new PrintWriter(err));
-        return new Result(code, out.toString(), err.toString());
-    }
 
     private Path scene(String yaml) throws IOException {
         Path f = dir.resolve("scene.yaml");
@@ -56,7 +47,7 @@ class RenderCommandTest {
     @Test
     void renderWritesThePngAndTheStatsWithEveryFieldDesignMdNames() throws IOException {
         Path png = dir.resolve("out/spheres.png"), json = dir.resolve("out/stats.json");
-        Result r = run("render", scene(SPHERES).toString(), "--width", "32", "--height", "24", "--spp", "4", "--threads", "2",
+        Cli.Result r = run("render", scene(SPHERES).toString(), "--width", "32", "--height", "24", "--spp", "4", "--threads", "2",
                 "--accel", "none", "--max-depth", "2", "--out", png.toString(), "--stats", json.toString());
         assertEquals(0, r.code(), r.err());
         BufferedImage image = ImageIO.read(png.toFile());
@@ -82,11 +73,11 @@ class RenderCommandTest {
     void aBadSceneExitsWithTwoNamingTheFileAndLineAndLeavesNoOutput() throws IOException {
         Path png = dir.resolve("x.png"), json = dir.resolve("x.json");
         Path bad = scene(SPHERES.replace("radius: 0.5, material: matte}\n  - sphere", "radius: -0.5, material: matte}\n  - sphere"));
-        Result r = run("render", bad.toString(), "--out", png.toString(), "--stats", json.toString());
+        Cli.Result r = run("render", bad.toString(), "--out", png.toString(), "--stats", json.toString());
         assertEquals(2, r.code(), r.out() + r.err());
         assertTrue(r.err().contains("scene.yaml:9:") && r.err().contains("radius"), "file, line and problem: " + r.err());
         assertFalse(Files.exists(png) || Files.exists(json), "no partial output");
-        Result missing = run("render", dir.resolve("nowhere.yaml").toString(), "--out", png.toString());
+        Cli.Result missing = run("render", dir.resolve("nowhere.yaml").toString(), "--out", png.toString());
         assertEquals(2, missing.code(), missing.err());
         assertTrue(missing.err().contains("nowhere.yaml"), missing.err());
     }
@@ -97,12 +88,12 @@ class RenderCommandTest {
         for (String accel : new String[] {"bvh", "kdtree", "octree"}) {
             if (viscomp.raytrace.accel.AcceleratorKind.byId(accel) != null
                     && viscomp.raytrace.accel.Accelerators.isAvailable(viscomp.raytrace.accel.AcceleratorKind.byId(accel))) continue;
-            Result r = run("render", scene(SPHERES).toString(), "--accel", accel, "--out", png.toString());
+            Cli.Result r = run("render", scene(SPHERES).toString(), "--accel", accel, "--out", png.toString());
             assertEquals(2, r.code(), accel + ": " + r.err());
             assertTrue(r.err().contains("--accel " + accel) && r.err().contains("none"), "names the value and what exists: " + r.err());
             assertFalse(Files.exists(png));
         }
-        Result spp = run("render", scene(SPHERES).toString(), "--spp", "3", "--out", png.toString());
+        Cli.Result spp = run("render", scene(SPHERES).toString(), "--spp", "3", "--out", png.toString());
         assertEquals(2, spp.code(), spp.err());
         assertTrue(spp.err().contains("square"), spp.err());
     }
@@ -112,7 +103,7 @@ class RenderCommandTest {
         Path test = dir.resolve("tiny.test");
         Files.writeString(test, "size 20 10\ncamera 0 0 4 0 0 0 0 1 0 30\nambient .5 0 0\nsphere 0 0 0 1\n");
         Path png = dir.resolve("tiny.png");
-        Result r = run("render", test.toString(), "--out", png.toString());
+        Cli.Result r = run("render", test.toString(), "--out", png.toString());
         assertEquals(0, r.code(), r.err());
         BufferedImage image = ImageIO.read(png.toFile());
         assertEquals(127 << 16, image.getRGB(10, 5) & 0xffffff, "ambient 0.5 truncated to 127, as the course's renderer did");

@@ -1,12 +1,11 @@
 package viscomp.sampling;
 
+import static viscomp.testing.Cli.run;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -15,21 +14,13 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import viscomp.cli.Main;
 import viscomp.testing.Images;
+import viscomp.testing.Cli;
 
 /** The {@code compare} command, run through the command line as a user runs it. */
 class CompareCommandTest {
     @TempDir
     Path dir;
-
-    record Result(int code, String out, String err) {}
-
-    static Result run(String... args) {
-        StringWriter out = new StringWriter(), err = new StringWriter();
-        int code = Main.run(args, new PrintWriter(out), new PrintWriter(err));
-        return new Result(code, out.toString(), err.toString());
-    }
 
     private Path png(String name, BufferedImage image) {
         return Images.write(image, dir.resolve(name), "png").toPath();
@@ -40,7 +31,7 @@ class CompareCommandTest {
         BufferedImage a = MetricsTest.noise(32, 16, 1), b = MetricsTest.copy(a);
         for (int x = 0; x < 6; x++) b.setRGB(x, 3, a.getRGB(x, 3) ^ 0x404040);
         Path pa = png("a.png", a), pb = png("b.png", b), diff = dir.resolve("out/diff.png");
-        Result r = run("compare", pa.toString(), pb.toString(), "--diff", diff.toString());
+        Cli.Result r = run("compare", pa.toString(), pb.toString(), "--diff", diff.toString());
         assertEquals(0, r.code(), r.err());
         for (String word : new String[] {"rmse", "psnr", "max abs error", "over 4", "6 pixels", "ssim"}) {
             assertTrue(r.out().contains(word), "'" + word + "' in: " + r.out());
@@ -54,7 +45,7 @@ class CompareCommandTest {
     void imagesOfDifferentSizesAreBadInputNamingBothFilesAndSizesAndLeaveNoDiff() {
         Path pa = png("wide.png", MetricsTest.noise(40, 30, 1)), pb = png("tall.png", MetricsTest.noise(30, 40, 1));
         Path diff = dir.resolve("diff.png");
-        Result r = run("compare", pa.toString(), pb.toString(), "--diff", diff.toString());
+        Cli.Result r = run("compare", pa.toString(), pb.toString(), "--diff", diff.toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("wide.png") && r.err().contains("40x30") && r.err().contains("tall.png") && r.err().contains("30x40"), r.err());
         assertFalse(Files.exists(diff), "no diff image for images that cannot be compared");
@@ -69,9 +60,9 @@ class CompareCommandTest {
         }
         b.setRGB(5, 5, a.getRGB(5, 5) ^ 0x800000);
         Path pa = png("a.png", a), pb = png("b.png", b), pm = png("m.png", m);
-        Result unmasked = run("compare", pa.toString(), pb.toString(), "--max-over", "1");
+        Cli.Result unmasked = run("compare", pa.toString(), pb.toString(), "--max-over", "1");
         assertEquals(1, unmasked.code(), "21 pixels over, 1 allowed: " + unmasked.out());
-        Result masked = run("compare", pa.toString(), pb.toString(), "--mask", pm.toString(), "--max-over", "1");
+        Cli.Result masked = run("compare", pa.toString(), pb.toString(), "--mask", pm.toString(), "--max-over", "1");
         assertEquals(0, masked.code(), masked.err());
         assertTrue(masked.out().contains("pixels compared 380 of 400") && masked.out().contains("1 pixels"), masked.out());
     }
@@ -79,7 +70,7 @@ class CompareCommandTest {
     @Test
     void aMissingFileIsBadInputNamingIt() {
         Path pa = png("a.png", MetricsTest.noise(4, 4, 1));
-        Result r = run("compare", pa.toString(), dir.resolve("missing.png").toString());
+        Cli.Result r = run("compare", pa.toString(), dir.resolve("missing.png").toString());
         assertEquals(2, r.code());
         assertTrue(r.err().contains("missing.png"), r.err());
     }
