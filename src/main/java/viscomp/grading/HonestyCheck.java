@@ -24,9 +24,9 @@ import viscomp.BadInputException;
  * or the test does not check the student's step.
  *
  * <p>{@code java -cp target/viscomp-labs.jar viscomp.grading.HonestyCheck --project target/grading/results.json
- * --skeleton SKELETON/target/grading/results.json [--skeleton-reports SKELETON/target/surefire-reports]}; exit code
- * 0 honest, 1 not, 2 a file is missing or malformed. With {@code --skeleton-reports} it also reads the skeleton's
- * Surefire reports: a test that fails there and is not graded (its failure is not a {@link GradedTestFailure})
+ * --skeleton SKELETON/target/grading/results.json [--skeleton-project SKELETON]}; exit code 0 honest, 1 not, 2 a
+ * file is missing or malformed. With {@code --skeleton-project} it also reads the skeleton's Surefire reports: a
+ * test that fails there, is not graded (its failure is not a {@link GradedTestFailure}) and is not instructor-only
  * breaks for no step of the student's instead of being skipped as "not done yet", and is a problem too.
  * CI ({@code .ci/run}) runs it after the skeleton's tests.
  */
@@ -87,6 +87,16 @@ public final class HonestyCheck {
      * {@link GradedTestFailure}, as "Class.method: type: message".
      */
     public static List<String> ungradedFailures(Path dir) {
+        return ungradedFailures(dir, null);
+    }
+
+    /**
+     * As {@link #ungradedFailures(Path)}, leaving out the tests of instructor-only classes when {@code project}
+     * (the skeleton's folder) is given: a hidden test checks the student's code at full strength and may fail
+     * where a step is not written; the student never sees it before the due date.
+     */
+    public static List<String> ungradedFailures(Path dir, Path project) {
+        java.util.Set<String> hidden = project == null ? java.util.Set.of() : hiddenTestClasses(project);
         List<String> found = new ArrayList<>();
         List<Path> reports;
         try (Stream<Path> files = Files.list(dir)) {
@@ -104,12 +114,14 @@ public final class HonestyCheck {
             }
             for (int i = 0; i < cases.getLength(); i++) {
                 Element testCase = (Element) cases.item(i);
+                String className = testCase.getAttribute("classname");
+                if (hidden.contains(className)) continue;
                 for (String kind : List.of("failure", "error")) {
                     NodeList problems = testCase.getElementsByTagName(kind);
                     for (int j = 0; j < problems.getLength(); j++) {
                         Element problem = (Element) problems.item(j);
                         if (GRADED_FAILURE.equals(problem.getAttribute("type"))) continue;
-                        found.add(testCase.getAttribute("classname") + "." + testCase.getAttribute("name") + ": "
+                        found.add(className + "." + testCase.getAttribute("name") + ": "
                                 + problem.getAttribute("type") + ": " + firstLine(problem.getAttribute("message")));
                     }
                 }
@@ -118,20 +130,39 @@ public final class HonestyCheck {
         return found;
     }
 
+    /** The instructor-only test classes of a project, by qualified and by simple name (jqwik reports the simple one). */
+    static java.util.Set<String> hiddenTestClasses(Path project) {
+        java.util.Set<String> names = new java.util.HashSet<>();
+        Path root = project.resolve("src/test/java");
+        if (!Files.isDirectory(root)) return names;
+        try (Stream<Path> files = Files.walk(root)) {
+            for (Path f : files.filter(f -> f.toString().endsWith(".java")).toList()) {
+                String rel = project.relativize(f).toString().replace('\\', '/');
+                if (!SkeletonMaker.isHiddenTest(project, rel)) continue;
+                String qualified = root.relativize(f).toString().replace('\\', '/').replaceAll("\\.java$", "").replace('/', '.');
+                names.add(qualified);
+                names.add(qualified.substring(qualified.lastIndexOf('.') + 1));
+            }
+        } catch (IOException e) {
+            throw new BadInputException(root + ": cannot read the test sources: " + e.getMessage());
+        }
+        return names;
+    }
+
     static String firstLine(String text) {
         return text == null ? "" : text.lines().findFirst().orElse("");
     }
 
     /** Runs the check and returns the exit code. */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        Path project = null, skeleton = null, reports = null;
+        Path project = null, skeleton = null, reports = null; // reports: the skeleton's folder
         for (int i = 0; i < args.length; i++) {
             if (args[i].equals("--project") && i + 1 < args.length) project = Path.of(args[++i]);
             else if (args[i].equals("--skeleton") && i + 1 < args.length) skeleton = Path.of(args[++i]);
-            else if (args[i].equals("--skeleton-reports") && i + 1 < args.length) reports = Path.of(args[++i]);
+            else if (args[i].equals("--skeleton-project") && i + 1 < args.length) reports = Path.of(args[++i]);
             else {
                 err.println("usage: HonestyCheck --project PROJECT/target/grading/results.json --skeleton SKELETON/target/grading/results.json"
-                        + " [--skeleton-reports SKELETON/target/surefire-reports]");
+                        + " [--skeleton-project SKELETON]");
                 return 2;
             }
         }
@@ -148,7 +179,7 @@ public final class HonestyCheck {
             }
             verdict = check(full, student);
             if (reports != null) {
-                for (String f : ungradedFailures(reports)) {
+                for (String f : ungradedFailures(reports.resolve("target/surefire-reports"), reports)) {
                     verdict.problems().add("fails on the skeleton but is not graded: " + f + " (a test that is not graded must"
                             + " pass there or be skipped as not done yet: let the stub's exception reach the test)");
                 }

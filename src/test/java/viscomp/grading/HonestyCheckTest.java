@@ -117,16 +117,29 @@ class HonestyCheckTest {
 
     @Test
     void theCommandFailsWhenTheSkeletonsReportsShowAnUngradedFailure() throws Exception {
-        Path reports = java.nio.file.Files.createDirectories(dir.resolve("reports"));
+        Path skeletonDir = dir.resolve("student");
+        Path reports = java.nio.file.Files.createDirectories(skeletonDir.resolve("target/surefire-reports"));
         java.nio.file.Files.writeString(reports.resolve("TEST-viscomp.X.xml"), REPORT.strip());
         Path project = dir.resolve("project.json"), skeleton = dir.resolve("skeleton.json");
         FULL.write(project);
         results(test("wrap-modes: WrapModesLabTest.repeats", 0, 2, "not-done"), test("raytrace-sphere: SphereTest.hits", 0, 3, "failed")).write(skeleton);
         ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
         int code = HonestyCheck.run(new String[] {"--project", project.toString(), "--skeleton", skeleton.toString(),
-                "--skeleton-reports", reports.toString()}, new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
+                "--skeleton-project", skeletonDir.toString()}, new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
         String e = err.toString(StandardCharsets.UTF_8);
         assertEquals(1, code, e);
         assertTrue(e.contains("fails on the skeleton but is not graded: viscomp.Y.breaks(Case)"), e);
+    }
+
+    @Test
+    void aFailingInstructorOnlyTestIsNotAProblem() throws Exception {
+        Path skeletonDir = dir.resolve("student");
+        Path reports = java.nio.file.Files.createDirectories(skeletonDir.resolve("target/surefire-reports"));
+        java.nio.file.Files.writeString(reports.resolve("TEST-viscomp.X.xml"), REPORT.strip());
+        Path test = java.nio.file.Files.createDirectories(skeletonDir.resolve("src/test/java/viscomp")).resolve("Y.java");
+        java.nio.file.Files.writeString(test, "package viscomp;\n\n@org.junit.jupiter.api.Tag(\"hidden\")\nclass Y {}\n");
+        assertEquals(List.of(), HonestyCheck.ungradedFailures(reports, skeletonDir));
+        java.nio.file.Files.writeString(test, "package viscomp;\n\nclass Y {}\n");
+        assertEquals(1, HonestyCheck.ungradedFailures(reports, skeletonDir).size());
     }
 }
