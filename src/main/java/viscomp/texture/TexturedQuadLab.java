@@ -116,7 +116,7 @@ public final class TexturedQuadLab extends GlLab {
     }
 
     /** Step 2: how the texture is applied to each pixel: linear filters, clamped to the edge. */
-    private static void setTextureParameters(GL3 gl, Texture texture) {
+    static void setTextureParameters(GL3 gl, Texture texture) {
         // BEGIN SOLUTION
         // STUB: throw new UnsupportedOperationException("Lab 1 (textured-quad) step 2: set the texture's min and mag filters (GL_LINEAR) and both wrap modes (GL_CLAMP_TO_EDGE) with texture.setTexParameteri");
         texture.setTexParameteri(gl, GL_TEXTURE_MIN_FILTER, GL_LINEAR);

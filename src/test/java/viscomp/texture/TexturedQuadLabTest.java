@@ -81,6 +81,12 @@ class TexturedQuadLabTest {
             lab.init(g);
             try {
                 lab.texture().bind(g);
+                // TextureIO itself leaves a texture without MIP maps at GL_LINEAR and GL_CLAMP_TO_EDGE, so the
+                // parameters are set to other values first: only the step's own calls can bring them back.
+                int[] others = {GL_NEAREST, GL_NEAREST, GL_REPEAT, GL_MIRRORED_REPEAT};
+                for (int i = 0; i < PARAMETERS.length; i++) g.glTexParameteri(GL_TEXTURE_2D, PARAMETERS[i], others[i]);
+                TexturedQuadLab.setTextureParameters(g, lab.texture());
+                lab.texture().bind(g);
                 int[] values = new int[PARAMETERS.length];
                 for (int i = 0; i < PARAMETERS.length; i++) g.glGetTexParameteriv(GL_TEXTURE_2D, PARAMETERS[i], values, i);
                 return values;
@@ -90,7 +96,7 @@ class TexturedQuadLabTest {
         });
         int[] expected = {GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE};
         for (int i = 0; i < PARAMETERS.length; i++) {
-            assertEquals(glName(expected[i]), glName(seen[i]), glName(PARAMETERS[i]) + " of the lab's texture after initTextures");
+            assertEquals(glName(expected[i]), glName(seen[i]), glName(PARAMETERS[i]) + " of the lab's texture after step 2 (setTextureParameters)");
         }
     }
 
