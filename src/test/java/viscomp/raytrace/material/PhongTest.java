@@ -32,6 +32,9 @@ class PhongTest {
         Vec3 v = new Vec3(0, 1, 0);                                     // viewer overhead: R.V = cos 60 = 0.5
         Color c2 = Phong.illuminate(ShadingModel.PHONG, N, l, v, new Color(2, 2, 2), KD, KS, 3, true);
         assertColor(KD.times(0.5).plus(KS.times(Math.pow(0.5, 3))).times(2), c2, "light colour 2, viewer overhead: 2 (k_d/2 + k_s 0.5^3)");
+        // The viewer beside the light: R.V = cos 120 = -0.5, and an even exponent would turn that into a highlight.
+        Color c3 = Phong.illuminate(ShadingModel.PHONG, N, l, l, WHITE, KD, KS, 2, true);
+        assertColor(KD.times(0.5), c3, "viewer beside the light, R.V < 0, exponent 2: k_d/2 and no highlight");
     }
 
     @Test
