@@ -43,17 +43,20 @@ class SamplePatternTest {
     void jitteredSamplesStayOneInEachCellButMoveWithinIt() {
         double[] o = new double[2 * 16];
         SamplePattern.jittered(4, new RandomStream(7), o);
-        double spread = 0;
+        double spreadX = 0, spreadY = 0;
         for (int j = 0; j < 4; j++) {
             for (int i = 0; i < 4; i++) {
                 int s = j * 4 + i;
                 double x = o[2 * s], y = o[2 * s + 1];
                 assertTrue(x >= i / 4.0 && x < (i + 1) / 4.0 && y >= j / 4.0 && y < (j + 1) / 4.0,
                         "sample " + s + " at (" + x + ", " + y + ") should lie in cell (" + i + ", " + j + ") of the 4 x 4 grid");
-                spread += Math.abs(x - (i + 0.5) / 4) + Math.abs(y - (j + 0.5) / 4);
+                spreadX += Math.abs(x - (i + 0.5) / 4);
+                spreadY += Math.abs(y - (j + 0.5) / 4);
             }
         }
-        assertTrue(spread > 0.5, "jittered samples should not all sit at the cell centres (total distance from centres " + spread + ")");
+        // Each axis on its own: a sample may not keep the cell centre's x or its y.
+        assertTrue(spreadX > 0.25, "jittered samples should move in x within their cells (total x distance from the cell centres " + spreadX + ")");
+        assertTrue(spreadY > 0.25, "jittered samples should move in y within their cells (total y distance from the cell centres " + spreadY + ")");
     }
 
     @Test
