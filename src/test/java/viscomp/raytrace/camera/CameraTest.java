@@ -33,13 +33,17 @@ class CameraTest {
     @Test
     @Graded(lab = "raytrace-camera", points = 2, hint = "Step 1: o = look/|look| width/(2 tan(fov/2)) - width/2 u - height/2 v")
     void theLeftAndRightEdgeRaysMakeHalfTheFieldOfViewWithTheLook() {
-        Camera camera = new Camera(EYE, EYE.plus(LOOK), UP, 70, FovAxis.HORIZONTAL, 200, 100);
+        // The look-at point 7 units away: look = a - eye is not a unit vector here.
+        Camera camera = new Camera(EYE, EYE.plus(LOOK.times(7)), UP, 70, FovAxis.HORIZONTAL, 200, 100);
         double left = angleDegrees(camera.direction(0, 50), LOOK);
         double right = angleDegrees(camera.direction(200, 50), LOOK);
         assertEquals(35, left, 1e-9, "the ray through the left edge (x = 0, y = height/2) should make fov/2 = 35 degrees with look");
         assertEquals(35, right, 1e-9, "the ray through the right edge (x = width, y = height/2) should make fov/2 = 35 degrees with look");
         double across = angleDegrees(camera.direction(0, 50), camera.direction(200, 50));
         assertEquals(70, across, 1e-9, "the left and right edge rays should be fov = 70 degrees apart");
+        double planeDistance = 200 / (2 * Math.tan(Math.toRadians(35)));
+        assertEquals(planeDistance, camera.direction(100, 50).length(), 1e-9,
+                "v(width/2, height/2) is not normalised: its length should be the image plane's distance in pixels, width/(2 tan(fov/2))");
     }
 
     @Test
