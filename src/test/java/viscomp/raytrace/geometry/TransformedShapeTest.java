@@ -64,6 +64,11 @@ class TransformedShapeTest {
         Vec3 expected = new Vec3(Math.cos(a) / 3, Math.sin(a), 0).normalized();
         assertEquals(0, n.minus(expected).length(), 1e-12, "the world normal at 40 degrees round the ellipse should be " + expected + " but was " + n);
         assertEquals(1, n.length(), 1e-12, "normals come back unit length");
+        // A shear x' = x + 2y, whose M^-1 is not symmetric: it slides the plane y = 0 along itself, so its normal stays +y.
+        Transform shear = Transform.ofMatrix(new double[] {1, 2, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0});
+        Vec3 sheared = new TransformedShape(new Spy(), shear).normalToWorld(Vec3.Y);
+        assertEquals(0, sheared.minus(Vec3.Y).length(), 1e-12,
+                "the normal (0, 1, 0) of the plane y = 0 under the shear x' = x + 2y should stay (0, 1, 0) but was " + sheared);
         TransformedShape placed = new TransformedShape(new Spy(), M);
         Hit hit = new Hit();
         Ray world = new Ray(new Vec3(1, 0, 0), new Vec3(0, 0, -1));
