@@ -27,6 +27,10 @@ class SphereTest {
         // Off-centre by 1.2: t = 5 - sqrt(r^2 - 1.2^2) = 5 - 1.6.
         Ray offCentre = new Ray(new Vec3(2.2, 2, 0), new Vec3(0, 0, -1));
         assertEquals(3.4, form.nearestHit(offCentre, CENTRE, R, 0, INF), 1e-12, f + ": ray 1.2 off the centre hits at t = 5 - sqrt(4 - 1.44) = 3.4");
+        // The same ray with a direction 4 long (as a transformed ray may have): t is measured in units of |V|.
+        Ray offCentreLong = new Ray(new Vec3(2.2, 2, 0), new Vec3(0, 0, -4));
+        assertEquals(3.4 / 4, form.nearestHit(offCentreLong, CENTRE, R, 0, INF), 1e-12,
+                f + ": the same ray with direction (0, 0, -4), not unit length, hits at t = 3.4 / 4 (t counts multiples of V)");
         // From inside (the centre): the far root, r away, in any direction.
         Ray inside = new Ray(CENTRE, new Vec3(0.6, 0, 0.8));
         assertEquals(R, form.nearestHit(inside, CENTRE, R, 0, INF), 1e-12, f + ": a ray from the centre leaves the sphere at t = r = 2");
