@@ -67,7 +67,7 @@ class TextureObjectLabTest {
 
     @Test
     @Graded(lab = "texture-object", points = 2, hint = "Step 2: the mode's filter (GL_NEAREST or GL_LINEAR) for both"
-            + " GL_TEXTURE_MIN_FILTER and GL_TEXTURE_MAG_FILTER")
+            + " GL_TEXTURE_MIN_FILTER and GL_TEXTURE_MAG_FILTER, and the wrap mode in both s and t")
     void nearestShowsWholeTexelsWhereLinearBlendsThem(GlThread gl) {
         // A 2x2 checkerboard magnified 32 times: NEAREST gives two colours only, LINEAR a ramp between them.
         File png = Images.write(TextureGenerator.checkerboard(2, 2, 2, 0xffffff, 0x000000), dir.resolve("c.png"), "png");
@@ -79,5 +79,11 @@ class TextureObjectLabTest {
         }
         assertNotEquals(255, linear.getRGB(28, 10) & 0xff, "LINEAR blends near the texel edge");
         assertNotEquals(0, linear.getRGB(36, 10) & 0xff, "LINEAR blends near the texel edge");
+        // GL_CLAMP_TO_EDGE in s and t: in the corners, within half a texel of two borders, LINEAR blends nothing from the opposite edges.
+        for (int[] p : new int[][] {{1, 1}, {62, 1}, {1, 62}, {62, 62}}) {
+            int expected = nearest.getRGB(p[0], p[1]) & 0xff, seen = linear.getRGB(p[0], p[1]) & 0xff;
+            assertEquals(expected, seen, 2, "LINEAR at pixel (" + p[0] + ", " + p[1] + ") next to the border: expected the edge texel's "
+                    + expected + " (clamped to the edge), saw " + seen + " (blended with the opposite edge?)");
+        }
     }
 }
