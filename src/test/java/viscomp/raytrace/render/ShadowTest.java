@@ -67,11 +67,18 @@ class ShadowTest {
     }
 
     @Test
+    @Graded(lab = "raytrace-shadows", points = 1, hint = "Step 1: a computed hit point lies a rounding error off its surface, maybe just under it: the shadow ray must not hit that surface again")
     void aPointOnTheSurfaceDoesNotShadowItself() {
         // The square itself as the surface: a point on it, lit from above, must not be hidden by the square.
         RayTracer tracer = tracerWith(ROOF);
         TraceContext ctx = new TraceContext(2);
         Vec3 onRoof = new Vec3(0.3, 2, -0.2);
         assertTrue(tracer.isVisible(onRoof, Vec3.Y, towards(onRoof, new Vec3(0, 6, 0)), ctx), "the shadow ray starts off the surface");
+        // As an intersection computes it: 1e-10 under the roof, with that error bound. From there the roof is 1e-10 ahead.
+        ctx.pointError = 1e-10;
+        Vec3 justUnder = new Vec3(0.3, 2 - 1e-10, -0.2);
+        assertTrue(tracer.isVisible(justUnder, Vec3.Y, towards(justUnder, new Vec3(0, 6, 0)), ctx),
+                "a point 1e-10 under the square at y = 2 (its error bound 1e-10), lit from (0, 6, 0) above, should see the light,"
+                + " not be hidden by its own surface (shadow acne)");
     }
 }
