@@ -88,6 +88,18 @@ class BumpMappingLabTest {
     }
 
     @Test
+    @Graded(lab = "bump-mapping", points = 1, hint = "Step 3: a texel's colour (0..1 a channel) is not yet a direction: the untilted normal (0, 0, 1) is stored as the colour (128, 128, 255)")
+    void aFlatNormalMapLeavesTheSphereLitAsThePlainOne(GlThread gl) {
+        // Every texel holds the untilted normal (0, 0, 1), stored as the colour (128, 128, 255).
+        File flatNormals = Masks.colour(dir, "flat-normals.png", 64, 64, 128 << 16 | 128 << 8 | 255);
+        BufferedImage expected = render(gl, greyLab(null, FROM_ABOVE), BumpMappingLab.Mode.TEXTURED);
+        BumpMappingLab lab = greyLab(null, FROM_ABOVE);
+        lab.setNormalMapFile(flatNormals);
+        // 128/255 is not exactly half, so the decoded normal leans 0.2 degrees: allow 3/255.
+        Images.assertSimilar(expected, render(gl, lab, BumpMappingLab.Mode.NORMAL_MAP), 3, 0, "bump-mapping-flat-normal-map");
+    }
+
+    @Test
     @Graded(lab = "bump-mapping", points = 2, hint = "Steps 1 and 3: B = w * cross(N, T); the normal map's colour is a direction in (T, B, N)")
     void aNormalMapTiltedNorthLightsBothMirroredHalvesAlikeOnlyWithTheHandedness(GlThread gl) {
         // Every texel says: tilted 30 degrees towards +t (north). (0, 0.5, 0.866) as a colour is (128, 191, 238).
