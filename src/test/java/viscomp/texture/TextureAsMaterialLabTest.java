@@ -142,6 +142,7 @@ class TextureAsMaterialLabTest {
     }
 
     @Test
+    @Graded(lab = "texture-as-material", points = 1, hint = "Step 2: the texture as every coefficient: ambient, diffuse and specular")
     void textureInEveryTermScalesTheWholeLitColour(GlThread gl) {
         List<int[]> panel = panel(gl);
         assertLinearInTheTexture(gl, Mode.TEXTURE_IN_EVERY_TERM, panel);
