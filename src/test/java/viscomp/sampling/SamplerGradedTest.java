@@ -47,12 +47,16 @@ class SamplerGradedTest {
 
     /** A 2x2 texture, texel (i, j) with j = 0 the bottom row: red 10, 20 below and 30, 40 above. */
     private static Sampler twoByTwo(WrapMode wrap) {
+        return new Sampler(MipPyramid.single(twoByTwoImage()), wrap, wrap, MinFilter.LINEAR, MagFilter.LINEAR);
+    }
+
+    private static Image twoByTwoImage() {
         Image image = new Image(2, 2);
         image.setRgba(0, 1, 10, 0, 0, 1); // file row 1 is texel row j = 0
         image.setRgba(1, 1, 20, 0, 0, 1);
         image.setRgba(0, 0, 30, 0, 0, 1);
         image.setRgba(1, 0, 40, 0, 0, 1);
-        return new Sampler(MipPyramid.single(image), wrap, wrap, MinFilter.LINEAR, MagFilter.LINEAR);
+        return image;
     }
 
     private static float linear(Sampler sampler, double s, double t) {
@@ -82,11 +86,15 @@ class SamplerGradedTest {
     }
 
     @Test
-    @Graded(lab = "sampling", points = 1, hint = "Step 2: Sampler.bilinear, the texels below zero (after step 1)")
+    @Graded(lab = "sampling", points = 1, hint = "Step 2: Sampler.bilinear, the texels below zero, each axis by its own wrap mode (after step 1)")
     void bilinearAtTheEdgeOfARepeatingTextureBlendsItsFirstAndLastTexels() {
         Sampler sampler = twoByTwo(WrapMode.REPEAT);
         assertEquals(15, linear(sampler, 0, 0.25), 1e-5, "LINEAR at (s, t) = (0, 0.25): texels (1, 0) and (0, 0), half each");
         assertEquals(25, linear(sampler, -1, 0), 1e-5, "LINEAR at (s, t) = (-1, 0): a corner where four texels meet");
+        // GL_REPEAT in s only, GL_CLAMP_TO_EDGE in t: s wraps round, t stays on the bottom row.
+        Sampler mixed = new Sampler(MipPyramid.single(twoByTwoImage()), WrapMode.REPEAT, WrapMode.CLAMP_TO_EDGE, MinFilter.LINEAR, MagFilter.LINEAR);
+        assertEquals(15, linear(mixed, 0, 0), 1e-5, "LINEAR at (s, t) = (0, 0) with REPEAT in s and CLAMP_TO_EDGE in t:"
+                + " texels (1, 0) and (0, 0), half each, and nothing from the top row");
     }
 
     @Test
@@ -109,5 +117,8 @@ class SamplerGradedTest {
         double d = 8 / Math.sqrt(2);
         assertEquals(3, Sampler.lambdaBase(128, 32, d / 128, d / 32, -d / 128, d / 32), 1e-12,
                 "λ for a rotated footprint, sides of 8 texels, on a 128x32 texture");
+        // One pixel step right moves (3, 4) texels, 5 long; one step up moves (0, 1).
+        assertEquals(Math.log(5) / Math.log(2), Sampler.lambdaBase(64, 64, 3.0 / 64, 4.0 / 64, 0, 1.0 / 64), 1e-12,
+                "λ for a slanted footprint whose side across the pixel is (du, dv) = (3, 4) texels and whose side up is (0, 1)");
     }
 }
