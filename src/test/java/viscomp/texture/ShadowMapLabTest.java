@@ -139,7 +139,8 @@ class ShadowMapLabTest {
         ShadowMapLab.Settings pcf = ShadowMapLab.Mode.PCF.settings();
         BufferedImage filtered = mask(gl, pcf.resolution(), pcf.bias(), true);
         BufferedImage hard = mask(gl, pcf.resolution(), pcf.bias(), false);
-        int[] counts = new int[3]; // part-shadowed floor pixels with PCF, of which far from an edge, part-shadowed without PCF
+        int[] counts = new int[4]; // part-shadowed floor pixels with PCF, of which far from an edge, part-shadowed without PCF,
+                                   // and PCF pixels that are not one of the averages k/9 of nine tests
         for (int y = 0; y < SIZE; y++) {
             for (int x = 0; x < SIZE; x++) {
                 Seen s = exact.seen()[y][x];
@@ -148,6 +149,7 @@ class ShadowMapLabTest {
                 if (g > 20 && g < 235) {
                     counts[0]++;
                     if (exact.interior(x, y, 3)) counts[1]++;
+                    if (Math.abs(g - Math.round(g * 9 / 255.0) * 255 / 9.0) > 2) counts[3]++;
                 }
                 int h = grey(hard, x, y);
                 if (h > 20 && h < 235) counts[2]++;
@@ -156,6 +158,8 @@ class ShadowMapLabTest {
         assertTrue(counts[0] > 100, "PCF gives part shadows along the shadow edges: only " + counts[0] + " floor pixels between black and white");
         assertTrue(counts[1] <= counts[0] / 50, counts[1] + " of the " + counts[0] + " part-shadowed pixels lie more than 3 pixels from any shadow edge");
         assertEquals(0, counts[2], "without PCF the test gives only 0 or 1: floor pixels between black and white");
+        assertTrue(counts[3] <= counts[0] / 100, counts[3] + " of the " + counts[0] + " part-shadowed pixels are not one of 1/9, 2/9, ..., 8/9"
+                + " of white (within 2/255): the average of the 3 x 3 tests is their sum over 9");
     }
 
     @Test
