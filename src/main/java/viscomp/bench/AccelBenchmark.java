@@ -19,10 +19,6 @@ import java.util.Map;
 import java.util.function.DoubleSupplier;
 
 import org.knowm.xchart.XYChart;
-import org.knowm.xchart.XYChartBuilder;
-import org.knowm.xchart.XYSeries;
-import org.knowm.xchart.style.Styler;
-import org.knowm.xchart.style.markers.SeriesMarkers;
 
 import viscomp.BadInputException;
 import viscomp.raytrace.accel.Accelerator;
@@ -147,7 +143,7 @@ public final class AccelBenchmark implements Benchmark {
         }
         double firstBuild = measureOnce(() -> build(AcceleratorKind.BVH, shapes, 1));   // before the warm-ups: this JVM's first
         log.printf(Locale.ROOT, "  first BVH build in this JVM (1 thread): %.1f ms%n", firstBuild);
-        Map<String, Timing> buildTimes = timeInTurns(context, builds);
+        Map<String, Timing> buildTimes = context.timeInTurnsReported(builds);
         for (Map.Entry<String, Timing> e : buildTimes.entrySet()) {
             Accelerator a = built.get(e.getKey());
             int t = e.getKey().endsWith("1 thread") ? 1 : cores;
@@ -182,7 +178,7 @@ public final class AccelBenchmark implements Benchmark {
                 }
             }
         }
-        Map<String, Timing> renderTimes = timeInTurns(context, renders);
+        Map<String, Timing> renderTimes = context.timeInTurnsReported(renders);
         for (Map.Entry<String, Timing> e : renderTimes.entrySet()) {
             RenderStats st = rendered.get(e.getKey()).stats();
             double ms = e.getValue().medianMillis();
@@ -241,9 +237,9 @@ public final class AccelBenchmark implements Benchmark {
             }
             // Builds first, then the traces on the trees the last builds made: a build's garbage (and the collector's
             // concurrent work on two cores) must not land in a trace's time, so the heap is settled in between.
-            Map<String, Timing> times = new LinkedHashMap<>(timeInTurns(context, configs));
+            Map<String, Timing> times = new LinkedHashMap<>(context.timeInTurnsReported(configs));
             System.gc();
-            times.putAll(timeInTurns(context, traces));
+            times.putAll(context.timeInTurnsReported(traces));
             for (Map.Entry<String, Timing> e : times.entrySet()) {
                 String config = e.getKey();
                 String kind = config.substring(0, config.indexOf(' '));
@@ -318,27 +314,6 @@ public final class AccelBenchmark implements Benchmark {
                 List.of(new SceneObject("bunny", bunny, material)), lights, null, 0);
     }
 
-    /**
-     * Like {@link BenchContext#timeInTurns}, but each run reports the milliseconds that count (a render's time
-     * without the build it starts with): all warm-ups, then round after round one run of each configuration.
-     */
-    static Map<String, Timing> timeInTurns(BenchContext context, Map<String, DoubleSupplier> configs) {
-        for (int i = 0; i < context.warmups(); i++) configs.values().forEach(DoubleSupplier::getAsDouble);
-        Map<String, double[]> millis = new LinkedHashMap<>();
-        configs.keySet().forEach(k -> millis.put(k, new double[context.runs()]));
-        for (int i = 0; i < context.runs(); i++) {
-            for (Map.Entry<String, DoubleSupplier> c : configs.entrySet()) millis.get(c.getKey())[i] = c.getValue().getAsDouble();
-        }
-        Map<String, Timing> timings = new LinkedHashMap<>();
-        millis.forEach((k, v) -> {
-            Timing t = Timing.of(v);
-            context.log().printf(Locale.ROOT, "  %-44s %10.2f ms (median of %d, %.2f .. %.2f)%n", k, t.medianMillis(), t.runs(), t.minMillis(), t.maxMillis());
-            timings.put(k, t);
-        });
-        context.log().flush();
-        return timings;
-    }
-
     /** The median of {@code runs} fresh-JVM builds; NaN if a child JVM cannot be started (then the notes say so). */
     static double coldBuild(String kind, Path mesh, int threads, int runs, PrintWriter log) {
         try {
@@ -366,24 +341,13 @@ public final class AccelBenchmark implements Benchmark {
         }
     }
 
+    /** A log-log line chart of one value per triangle count for each series (in name order), whole decades at the ends. */
     private static XYChart lineChart(String title, String x, String y, double[] xs, Map<String, double[]> series) {
-        XYChart chart = new XYChartBuilder().width(900).height(560).title(title).xAxisTitle(x).yAxisTitle(y).build();
-        org.knowm.xchart.style.XYStyler styler = chart.getStyler();
-        chart.getStyler().setXAxisLogarithmic(true);
-        chart.getStyler().setYAxisLogarithmic(true);
-        styler.setChartBackgroundColor(Color.WHITE);
-        styler.setLegendPosition(Styler.LegendPosition.InsideNW);
-        styler.setBaseFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
-        styler.setChartTitleFont(new Font(Font.SANS_SERIF, Font.BOLD, 15));
-        styler.setMarkerSize(9);
-        org.knowm.xchart.style.markers.Marker[] markers = {SeriesMarkers.CIRCLE, SeriesMarkers.SQUARE, SeriesMarkers.DIAMOND, SeriesMarkers.TRIANGLE_UP,
-            SeriesMarkers.TRIANGLE_DOWN, SeriesMarkers.CROSS};
+        XYChart chart = LineCharts.chart(title, x, y, true, true);
         int k = 0;
         double min = Double.POSITIVE_INFINITY, max = 0;
         for (Map.Entry<String, double[]> e : new java.util.TreeMap<>(series).entrySet()) {
-            XYSeries s = chart.addSeries(e.getKey(), xs, e.getValue());
-            s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
-            s.setMarker(markers[k++ % markers.length]);
+            LineCharts.line(chart, e.getKey(), xs, e.getValue(), k++, false);
             for (double v : e.getValue()) {
                 if (v > 0) {
                     min = Math.min(min, v);
@@ -391,13 +355,7 @@ public final class AccelBenchmark implements Benchmark {
                 }
             }
         }
-        // Whole decades at both ends of both log axes, so that they have labelled ticks.
-        styler.setXAxisMin(Math.pow(10, Math.floor(Math.log10(xs[0]))));
-        styler.setXAxisMax(Math.pow(10, Math.ceil(Math.log10(xs[xs.length - 1]))));
-        if (max > 0) {
-            styler.setYAxisMin(Math.pow(10, Math.floor(Math.log10(min))));
-            styler.setYAxisMax(Math.pow(10, Math.ceil(Math.log10(max))));
-        }
+        LineCharts.decades(chart, xs[0], xs[xs.length - 1], min, max);
         return chart;
     }
 

@@ -88,15 +88,25 @@ public final class BenchContext {
      * whichever happened to be running. Returns the timings in the order given.
      */
     public Map<String, Timing> timeInTurns(Map<String, Runnable> configs) {
-        for (int i = 0; i < warmups; i++) configs.values().forEach(Runnable::run);
+        Map<String, java.util.function.DoubleSupplier> timed = new java.util.LinkedHashMap<>();
+        configs.forEach((k, run) -> timed.put(k, () -> {
+            long start = System.nanoTime();
+            run.run();
+            return (System.nanoTime() - start) / 1e6;
+        }));
+        return timeInTurnsReported(timed);
+    }
+
+    /**
+     * As {@link #timeInTurns}, for runs that measure themselves: each returns the milliseconds that count (a
+     * render's time without the build it starts with, say).
+     */
+    public Map<String, Timing> timeInTurnsReported(Map<String, java.util.function.DoubleSupplier> configs) {
+        for (int i = 0; i < warmups; i++) configs.values().forEach(java.util.function.DoubleSupplier::getAsDouble);
         Map<String, double[]> millis = new java.util.LinkedHashMap<>();
         configs.keySet().forEach(k -> millis.put(k, new double[runs]));
         for (int i = 0; i < runs; i++) {
-            for (Map.Entry<String, Runnable> c : configs.entrySet()) {
-                long start = System.nanoTime();
-                c.getValue().run();
-                millis.get(c.getKey())[i] = (System.nanoTime() - start) / 1e6;
-            }
+            for (Map.Entry<String, java.util.function.DoubleSupplier> c : configs.entrySet()) millis.get(c.getKey())[i] = c.getValue().getAsDouble();
         }
         Map<String, Timing> timings = new java.util.LinkedHashMap<>();
         millis.forEach((k, v) -> {
@@ -108,7 +118,7 @@ public final class BenchContext {
     }
 
     private void report(String config, Timing timing) {
-        log.printf(java.util.Locale.ROOT, "  %-40s %10.2f ms (median of %d, %.2f .. %.2f)%n", config, timing.medianMillis(), runs,
+        log.printf(java.util.Locale.ROOT, "  %-44s %10.2f ms (median of %d, %.2f .. %.2f)%n", config, timing.medianMillis(), runs,
                 timing.minMillis(), timing.maxMillis());
         log.flush();
     }
