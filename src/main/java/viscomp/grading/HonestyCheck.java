@@ -5,9 +5,11 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.stream.Stream;
 
 import javax.xml.parsers.DocumentBuilderFactory;
@@ -96,7 +98,7 @@ public final class HonestyCheck {
      * where a step is not written; the student never sees it before the due date.
      */
     public static List<String> ungradedFailures(Path dir, Path project) {
-        java.util.Set<String> hidden = project == null ? java.util.Set.of() : hiddenTestClasses(project);
+        Set<String> hidden = project == null ? Set.of() : hiddenTestClasses(project);
         List<String> found = new ArrayList<>();
         List<Path> reports;
         try (Stream<Path> files = Files.list(dir)) {
@@ -131,8 +133,8 @@ public final class HonestyCheck {
     }
 
     /** The instructor-only test classes of a project, by qualified and by simple name (jqwik reports the simple one). */
-    static java.util.Set<String> hiddenTestClasses(Path project) {
-        java.util.Set<String> names = new java.util.HashSet<>();
+    static Set<String> hiddenTestClasses(Path project) {
+        Set<String> names = new HashSet<>();
         Path root = project.resolve("src/test/java");
         if (!Files.isDirectory(root)) return names;
         try (Stream<Path> files = Files.walk(root)) {

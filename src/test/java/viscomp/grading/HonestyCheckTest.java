@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -109,8 +110,8 @@ class HonestyCheckTest {
 
     @Test
     void aTestThatFailsOnTheSkeletonWithoutBeingGradedIsNamedFromTheReports() throws Exception {
-        java.nio.file.Files.writeString(dir.resolve("TEST-viscomp.X.xml"), REPORT.strip());
-        java.nio.file.Files.writeString(dir.resolve("viscomp.X.txt"), "not a report");
+        Files.writeString(dir.resolve("TEST-viscomp.X.xml"), REPORT.strip());
+        Files.writeString(dir.resolve("viscomp.X.txt"), "not a report");
         assertEquals(List.of("viscomp.Y.breaks(Case): java.lang.UnsupportedOperationException: Ray tracer (raytrace-triangle) step 1: ..."),
                 HonestyCheck.ungradedFailures(dir));
     }
@@ -118,8 +119,8 @@ class HonestyCheckTest {
     @Test
     void theCommandFailsWhenTheSkeletonsReportsShowAnUngradedFailure() throws Exception {
         Path skeletonDir = dir.resolve("student");
-        Path reports = java.nio.file.Files.createDirectories(skeletonDir.resolve("target/surefire-reports"));
-        java.nio.file.Files.writeString(reports.resolve("TEST-viscomp.X.xml"), REPORT.strip());
+        Path reports = Files.createDirectories(skeletonDir.resolve("target/surefire-reports"));
+        Files.writeString(reports.resolve("TEST-viscomp.X.xml"), REPORT.strip());
         Path project = dir.resolve("project.json"), skeleton = dir.resolve("skeleton.json");
         FULL.write(project);
         results(test("wrap-modes: WrapModesLabTest.repeats", 0, 2, "not-done"), test("raytrace-sphere: SphereTest.hits", 0, 3, "failed")).write(skeleton);
@@ -134,12 +135,12 @@ class HonestyCheckTest {
     @Test
     void aFailingInstructorOnlyTestIsNotAProblem() throws Exception {
         Path skeletonDir = dir.resolve("student");
-        Path reports = java.nio.file.Files.createDirectories(skeletonDir.resolve("target/surefire-reports"));
-        java.nio.file.Files.writeString(reports.resolve("TEST-viscomp.X.xml"), REPORT.strip());
-        Path test = java.nio.file.Files.createDirectories(skeletonDir.resolve("src/test/java/viscomp")).resolve("Y.java");
-        java.nio.file.Files.writeString(test, "package viscomp;\n\n@org.junit.jupiter.api.Tag(\"hidden\")\nclass Y {}\n");
+        Path reports = Files.createDirectories(skeletonDir.resolve("target/surefire-reports"));
+        Files.writeString(reports.resolve("TEST-viscomp.X.xml"), REPORT.strip());
+        Path test = Files.createDirectories(skeletonDir.resolve("src/test/java/viscomp")).resolve("Y.java");
+        Files.writeString(test, "package viscomp;\n\n@org.junit.jupiter.api.Tag(\"hidden\")\nclass Y {}\n");
         assertEquals(List.of(), HonestyCheck.ungradedFailures(reports, skeletonDir));
-        java.nio.file.Files.writeString(test, "package viscomp;\n\nclass Y {}\n");
+        Files.writeString(test, "package viscomp;\n\nclass Y {}\n");
         assertEquals(1, HonestyCheck.ungradedFailures(reports, skeletonDir).size());
     }
 }

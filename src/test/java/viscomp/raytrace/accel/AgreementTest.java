@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.Function;
+import java.util.function.Supplier;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
@@ -78,10 +79,10 @@ class AgreementTest {
      */
     static final class LazyCase {
         private final String name;
-        private final java.util.function.Supplier<Case> make;
+        private final Supplier<Case> make;
         private Case made;
 
-        LazyCase(String name, java.util.function.Supplier<Case> make) {
+        LazyCase(String name, Supplier<Case> make) {
             this.name = name;
             this.make = make;
         }
