@@ -9,6 +9,8 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 
 import javax.imageio.ImageIO;
 
@@ -109,5 +111,73 @@ class RenderCommandTest {
         BufferedImage image = ImageIO.read(png.toFile());
         assertEquals(127 << 16, image.getRGB(10, 5) & 0xffffff, "ambient 0.5 truncated to 127, as the course's renderer did");
         assertEquals(0, image.getRGB(0, 0) & 0xffffff, "black background");
+    }
+
+    /** A mirror and a glass sphere over a lit floor: every kind of ray, and the floor under the spheres in their shadow. */
+    private static final String MIRROR_AND_GLASS = """
+            camera: {eye: [0, 1.2, 4], lookAt: [0, 0.5, 0], fov: 50}
+            render: {width: 40, height: 30, maxDepth: 3}
+            materials:
+              floor: {ambient: 0.1, diffuse: 0.8}
+              mirror: {diffuse: 0.1, reflective: 0.8}
+              glass: {transparent: 0.9, ior: 1.5}
+            lights:
+              - point: {position: [0, 6, 0.5], color: 1}
+            shapes:
+              - plane: {normal: [0, 1, 0], material: floor}
+              - sphere: {center: [-0.6, 0.5, 0], radius: 0.5, material: mirror}
+              - sphere: {center: [0.6, 0.5, 0], radius: 0.5, material: glass}
+            """;
+
+    /** Renders with {@code flags} into NAME.png and NAME.json and returns the stats. */
+    private JsonNode stats(Path scene, String name, String... flags) throws IOException {
+        List<String> args = new ArrayList<>(
+                List.of("render", scene.toString(), "--threads", "2", "--out", dir.resolve(name + ".png").toString(),
+                        "--stats", dir.resolve(name + ".json").toString()));
+        args.addAll(List.of(flags));
+        Cli.Result r = run(args.toArray(new String[0]));
+        assertEquals(0, r.code(), args + ": " + r.err());
+        return new ObjectMapper().readTree(dir.resolve(name + ".json").toFile());
+    }
+
+    @Test
+    void noShadowsNoReflectionAndNoRefractionCastNoneOfThoseRaysAndLeaveTheOthers() throws IOException {
+        Path scene = scene(MIRROR_AND_GLASS);
+        JsonNode all = stats(scene, "all").get("rays");
+        for (String kind : new String[] {"shadow", "reflection", "refraction"}) {
+            assertTrue(all.get(kind).asLong() > 0, "the scene casts " + kind + " rays: " + all);
+        }
+        String[][] cases = {{"--no-shadows", "shadow"}, {"--no-reflection", "reflection"}, {"--no-refraction", "refraction"}};
+        for (String[] c : cases) {
+            JsonNode rays = stats(scene, c[1], c[0]).get("rays");
+            assertEquals(0, rays.get(c[1]).asLong(), c[0] + ": no " + c[1] + " rays: " + rays);
+            assertEquals(all.get("primary").asLong(), rays.get("primary").asLong(), c[0] + ": primary rays as before");
+            if (!c[1].equals("shadow")) assertTrue(rays.get("shadow").asLong() > 0, c[0] + ": shadow rays still cast: " + rays);
+        }
+        JsonNode none = stats(scene, "none", "--no-shadows", "--no-reflection", "--no-refraction").get("rays");
+        assertEquals(all.get("primary").asLong(), none.get("primary").asLong(), "all three off: primary rays as before");
+        assertEquals(0, none.get("shadow").asLong() + none.get("reflection").asLong() + none.get("refraction").asLong(),
+                "all three off: primary rays only: " + none);
+    }
+
+    @Test
+    void noShadowsLightsTheFloorUnderTheSphere() throws IOException {
+        Path scene = scene(MIRROR_AND_GLASS);
+        stats(scene, "shadowed");
+        stats(scene, "unshadowed", "--no-shadows");
+        BufferedImage shadowed = ImageIO.read(dir.resolve("shadowed.png").toFile());
+        BufferedImage unshadowed = ImageIO.read(dir.resolve("unshadowed.png").toFile());
+        // The floor around each sphere's foot is in its shadow from the light above: without shadow rays it is lit.
+        int brighter = 0, darker = 0;
+        for (int y = 0; y < shadowed.getHeight(); y++) {
+            for (int x = 0; x < shadowed.getWidth(); x++) {
+                int before = shadowed.getRGB(x, y) & 0xff, after = unshadowed.getRGB(x, y) & 0xff;
+                if (after > before + 60) brighter++;
+                if (after < before) darker++;
+            }
+        }
+        assertTrue(brighter >= 10,
+                "--no-shadows: at least 10 shadowed floor pixels lit (blue up by more than 60 of 255), found " + brighter);
+        assertEquals(0, darker, "--no-shadows darkens no pixel");
     }
 }

@@ -163,7 +163,8 @@ public final class RayTracer {
      * "If n is reflective and we haven't reached the maximum recursion depth, compute the perfect reflection
      * vector r and call raytrace(t, r) to obtain c_r; if n is transparent ..., compute the refraction vector r'
      * and call raytrace(t, r') to obtain c_t." Returns k_r c_r + k_t c_t, or with Fresnel weighting
-     * (k_r + k_t F) c_r + k_t (1 - F) c_t. Under total internal reflection all of k_t goes to reflection.
+     * (k_r + k_t F) c_r + k_t (1 - F) c_t. Under total internal reflection all of k_t goes to reflection. The settings
+     * {@code reflection} and {@code refraction} switch either kind of ray off (its term is then left out).
      */
     private Color reflectedAndRefracted(ShadingPoint t, int depth, double weight, int band, TraceContext ctx) {
         Material m = t.material;
@@ -189,13 +190,13 @@ public final class RayTracer {
         Color c = Color.BLACK;
         // c_r: raytrace(t, r) along the perfect reflection r of d at t.
         double reflectedPath = weight * reflectWeight.max();
-        if (skipping.castsSecondaryRay(reflectWeight, reflectedPath, ctx.counters)) {
+        if (settings.reflection() && skipping.castsSecondaryRay(reflectWeight, reflectedPath, ctx.counters)) {
             ctx.counters.rays.reflection++;
             c = c.plusWeighted(reflectWeight, raytraceFrom(t, Reflection.reflect(d, normal), depth, reflectedPath, band, ctx));
         }
         // c_t: raytrace(t, r') along the refraction r' (one per wavelength band for dispersive glass).
         double refractedPath = weight * refractWeight.max();
-        if (refracted != null && skipping.castsSecondaryRay(refractWeight, refractedPath, ctx.counters)) {
+        if (settings.refraction() && refracted != null && skipping.castsSecondaryRay(refractWeight, refractedPath, ctx.counters)) {
             if (m.isDispersive() && band < 0 && bands.count() > 1) {
                 c = dispersed(c, t, refractWeight, depth, refractedPath, ctx);
             } else {
@@ -218,6 +219,7 @@ public final class RayTracer {
             Color bandWeight = refractWeight.times(bands.weight(b));
             if (dir == null) {
                 // This band is totally reflected while the others pass: its share goes to reflection.
+                if (!settings.reflection()) continue;
                 ctx.counters.rays.reflection++;
                 c = c.plusWeighted(bandWeight, raytraceFrom(t, Reflection.reflect(d, normal), depth, weight, b, ctx));
             } else {

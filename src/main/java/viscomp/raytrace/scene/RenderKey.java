@@ -47,7 +47,12 @@ public final class RenderKey<T> {
             ShadingModel::id);
     public static final RenderKey<Boolean> SPECULAR_NEEDS_LIT_SIDE = key("specularNeedsLitSide", Boolean.class, true,
             RenderSettings::specularNeedsLitSide);
-    public static final RenderKey<Boolean> SHADOWS = key("shadows", Boolean.class, true, RenderSettings::shadows);
+    public static final RenderKey<Boolean> SHADOWS = key("shadows", Boolean.class, true, RenderSettings::shadows)
+            .flag("--no-shadows", null, "cast no shadow rays: every light reaches every point that faces it");
+    public static final RenderKey<Boolean> REFLECTION = key("reflection", Boolean.class, true, RenderSettings::reflection)
+            .flag("--no-reflection", null, "cast no reflection rays (k_r c_r left out, as at the maximum depth)");
+    public static final RenderKey<Boolean> REFRACTION = key("refraction", Boolean.class, true, RenderSettings::refraction)
+            .flag("--no-refraction", null, "cast no refraction rays (k_t c_t left out)");
     public static final RenderKey<Color> BACKGROUND = key("background", Color.class, Color.BLACK, RenderSettings::background);
     public static final RenderKey<Color> AMBIENT_LIGHT = key("ambientLight", Color.class, Color.WHITE, RenderSettings::ambientLight);
     public static final RenderKey<FilmEncoding> ENCODING = choice("encoding", FilmEncoding.class, FilmEncoding.LINEAR,
@@ -73,7 +78,8 @@ public final class RenderKey<T> {
 
     /** Every key, in the order of {@link RenderSettings}' components. */
     public static final List<RenderKey<?>> ALL = List.of(WIDTH, HEIGHT, SAMPLES_PER_PIXEL, ANTIALIASING, ADAPTIVE_THRESHOLD, MAX_DEPTH,
-            MIN_WEIGHT, SHADING, SPECULAR_NEEDS_LIT_SIDE, SHADOWS, BACKGROUND, AMBIENT_LIGHT, ENCODING, QUANTIZATION, WAVELENGTH_BANDS,
+            MIN_WEIGHT, SHADING, SPECULAR_NEEDS_LIT_SIDE, SHADOWS, REFLECTION, REFRACTION, BACKGROUND, AMBIENT_LIGHT, ENCODING,
+            QUANTIZATION, WAVELENGTH_BANDS,
             SPHERE_INTERSECTOR, TRIANGLE_INTERSECTOR, ORIGIN_OFFSET, ORIGIN_EPSILON, SEED, SKIP_UNNEEDED);
 
     private final String name;

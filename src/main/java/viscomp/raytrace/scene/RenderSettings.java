@@ -22,9 +22,13 @@ import viscomp.raytrace.math.Color;
  * @param originOffset how secondary rays start off their surface (see {@link OriginOffset})
  * @param originEpsilon the distance of {@link OriginOffset#FIXED_EPSILON}, in scene units
  * @param skipUnneeded the scene analysis: skip work the scene does not need (false casts every ray, to compare)
+ * @param shadows whether shadow rays are cast (false: every light reaches every point it faces)
+ * @param reflection whether reflection rays are cast (false: k_r c_r is left out, as at the maximum depth)
+ * @param refraction whether refraction rays are cast (false: k_t c_t is left out)
  */
 public record RenderSettings(int width, int height, int samplesPerPixel, Antialiasing antialiasing, double adaptiveThreshold,
         int maxDepth, double minWeight, ShadingModel shading, boolean specularNeedsLitSide, boolean shadows,
+        boolean reflection, boolean refraction,
         Color background, Color ambientLight, FilmEncoding encoding, Quantization quantization, int wavelengthBands,
         SphereIntersector sphereIntersector, TriangleIntersector triangleIntersector, OriginOffset originOffset,
         double originEpsilon, long seed, boolean skipUnneeded) {
@@ -108,7 +112,8 @@ public record RenderSettings(int width, int height, int samplesPerPixel, Antiali
         public RenderSettings build() {
             return new RenderSettings(get(RenderKey.WIDTH), get(RenderKey.HEIGHT), get(RenderKey.SAMPLES_PER_PIXEL),
                     get(RenderKey.ANTIALIASING), get(RenderKey.ADAPTIVE_THRESHOLD), get(RenderKey.MAX_DEPTH), get(RenderKey.MIN_WEIGHT),
-                    get(RenderKey.SHADING), get(RenderKey.SPECULAR_NEEDS_LIT_SIDE), get(RenderKey.SHADOWS), get(RenderKey.BACKGROUND),
+                    get(RenderKey.SHADING), get(RenderKey.SPECULAR_NEEDS_LIT_SIDE), get(RenderKey.SHADOWS), get(RenderKey.REFLECTION),
+                    get(RenderKey.REFRACTION), get(RenderKey.BACKGROUND),
                     get(RenderKey.AMBIENT_LIGHT), get(RenderKey.ENCODING), get(RenderKey.QUANTIZATION), get(RenderKey.WAVELENGTH_BANDS),
                     get(RenderKey.SPHERE_INTERSECTOR), get(RenderKey.TRIANGLE_INTERSECTOR), get(RenderKey.ORIGIN_OFFSET),
                     get(RenderKey.ORIGIN_EPSILON), get(RenderKey.SEED), get(RenderKey.SKIP_UNNEEDED));
