@@ -24,8 +24,8 @@ import viscomp.raytrace.scene.Scene;
 public final class Renderer {
     private Renderer() {}
 
-    /** Offsets the random streams of adaptive supersampling's second pass from the first's. */
-    private static final long SECOND_PASS = 0x5EC0_4D_9A55L;
+    /** Offsets the random streams of adaptive supersampling's second pass from the first's (also {@link ProgressiveRender}'s). */
+    static final long SECOND_PASS = 0x5EC0_4D_9A55L;
 
     /** @param rowsDone called (from any thread) with the number of rows finished so far; may be null */
     public static RenderResult render(Scene scene, RenderOptions options, IntConsumer rowsDone) {
@@ -113,7 +113,7 @@ public final class Renderer {
         return new Color(r / n, g / n, b / n);
     }
 
-    private static boolean differsFromNeighbour(Film f, int x, int y, double threshold) {
+    static boolean differsFromNeighbour(Film f, int x, int y, double threshold) {
         Color c = f.get(x, y);
         for (int dy = -1; dy <= 1; dy++) {
             for (int dx = -1; dx <= 1; dx++) {
@@ -126,18 +126,18 @@ public final class Renderer {
         return false;
     }
 
-    private static Film copy(Film f) {
+    static Film copy(Film f) {
         Film c = new Film(f.width(), f.height());
         for (int y = 0; y < f.height(); y++) for (int x = 0; x < f.width(); x++) c.set(x, y, f.get(x, y));
         return c;
     }
 
-    private interface RowJob {
+    interface RowJob {
         void render(int y, TraceContext ctx);
     }
 
     /** Runs {@code job} for every row on the contexts' threads (one thread per context), rows handed out in order. */
-    private static void parallelRows(List<TraceContext> contexts, int rows, RowJob job) {
+    static void parallelRows(List<TraceContext> contexts, int rows, RowJob job) {
         AtomicInteger next = new AtomicInteger();
         List<Thread> workers = new ArrayList<>();
         RuntimeException[] failure = new RuntimeException[1];
