@@ -20,6 +20,7 @@ import viscomp.BadInputException;
         DemoCommand.class,
         SnapshotCommand.class,
         RenderCommand.class,
+        ViewCommand.class,
         CompareCommand.class,
         BenchCommand.class,
         SkeletonCommand.class,

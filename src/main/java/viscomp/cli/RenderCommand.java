@@ -106,7 +106,11 @@ final class RenderCommand implements Callable<Integer> {
 
     /** The scene's settings with every flag given on the command line applied. */
     private RenderSettings overrides(RenderSettings s) {
-        ParseResult given = spec.commandLine().getParseResult();
+        return overrides(spec.commandLine().getParseResult(), s);
+    }
+
+    /** {@code s} with every {@link SettingFlags} flag in {@code given} applied (also {@code view}'s). */
+    static RenderSettings overrides(ParseResult given, RenderSettings s) {
         RenderSettings.Builder b = s.toBuilder();
         for (RenderKey<?> key : RenderKey.ALL) {
             if (key.flag() == null || !given.hasMatchedOption(key.flag().name())) continue;
