@@ -143,6 +143,47 @@ class MeshReadersTest {
     }
 
     @Test
+    void aSeamOfRepeatedVerticesInASmoothSurfaceGetsOneNormalAndAHardEdgeStaysHard() throws IOException {
+        // The fold above, but each face has its own copies of the edge's vertices (as the teapot's patches do):
+        // the copies must get the shared normal, not each its own face's (which would jump 55 degrees at the edge).
+        MeshData joined = read("fold.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\nf 1 2 3\nf 2 4 3\n").withComputedNormals();
+        MeshData seam = read("seam.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 0 0\nv 1 1 1\nv 0 1 0\nf 1 2 3\nf 4 5 6\n")
+                .withComputedNormals();
+        for (int c = 0; c < 3; c++) {
+            assertEquals(joined.normals()[3 + c], seam.normals()[3 + c], 1e-12, "copy on the first face, component " + c);
+            assertEquals(joined.normals()[3 + c], seam.normals()[9 + c], 1e-12, "copy on the second face, component " + c);
+        }
+        // A cube's corner, repeated per face as files store a box: 90 degrees is a crease, each face stays flat.
+        MeshData corner = read("corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 4 5 6\n")
+                .withComputedNormals();
+        assertArrayEquals(new double[] {0, 0, 1}, new double[] {corner.normals()[0], corner.normals()[1], corner.normals()[2]}, 1e-12);
+        assertArrayEquals(new double[] {1, 0, 0}, new double[] {corner.normals()[9], corner.normals()[10], corner.normals()[11]}, 1e-12);
+    }
+
+    @Test
+    void theTeapotsPatchSeamsHaveOneNormalOnEitherSide() {
+        // teapot.obj stores 393 positions two to four times (its Bezier patches' borders); without the seam rule the
+        // copies' normals differ by 6 to 10 degrees down the front of the body, a visible seam in the mirror.
+        MeshData teapot = MeshReaders.read(Path.of(System.getProperty("viscomp.project.dir", ".")).resolve("scenes/meshes/teapot.obj"))
+                .withComputedNormals();
+        double[] p = teapot.positions(), n = teapot.normals();
+        int pairs = 0;
+        double worst = 0;
+        for (int i = 0; i < teapot.vertexCount(); i++) {
+            // The front of the body: the seam at x = 0, z > 0 that the teapot scene's camera looks at, 0.5 < y < 2.2.
+            if (p[3 * i] != 0 || p[3 * i + 2] <= 0 || p[3 * i + 1] < 0.5 || p[3 * i + 1] > 2.2) continue;
+            for (int j = i + 1; j < teapot.vertexCount(); j++) {
+                if (p[3 * j] != p[3 * i] || p[3 * j + 1] != p[3 * i + 1] || p[3 * j + 2] != p[3 * i + 2]) continue;
+                double dot = n[3 * i] * n[3 * j] + n[3 * i + 1] * n[3 * j + 1] + n[3 * i + 2] * n[3 * j + 2];
+                worst = Math.max(worst, Math.toDegrees(Math.acos(Math.min(1, dot))));
+                pairs++;
+            }
+        }
+        assertTrue(pairs >= 10, "the front seam's repeated vertices were found: " + pairs);
+        assertEquals(0, worst, 1e-6, "degrees between the normals of two copies of one seam vertex");
+    }
+
+    @Test
     void theBunnyAndTheTeapotAndTheCornellBoxAreRead() {
         Path meshes = Path.of(System.getProperty("viscomp.project.dir", ".")).resolve("scenes/meshes");
         assertEquals(75408, MeshReaders.read(meshes.resolve("bunny.off")).triangleCount());
