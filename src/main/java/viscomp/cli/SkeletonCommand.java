@@ -13,7 +13,8 @@ import picocli.CommandLine.Spec;
 import viscomp.grading.SkeletonMaker;
 
 @Command(name = "skeleton", description = "Write the student version of the project: solution regions replaced by their"
-        + " stubs, instructor-only (@Tag(\"hidden\")) tests left out, everything else the same.")
+        + " stubs, hidden (@Tag(\"hidden\")) and instructor-only (@Tag(\"instructor\"), docs/instructor/) files left out,"
+        + " docs/student/README.md as its README.md, everything else the same.")
 final class SkeletonCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -24,7 +25,8 @@ final class SkeletonCommand implements Callable<Integer> {
     @Option(names = "--project", defaultValue = ".", paramLabel = "DIR", description = "the project to strip (default: the current folder)")
     Path project;
 
-    @Option(names = "--with-hidden-tests", description = "keep the instructor-only tests: the submission as the autograder runs it (CI's honesty check)")
+    @Option(names = "--with-hidden-tests", description = "keep the hidden tests: the submission as the autograder runs it"
+            + " (CI's honesty check); instructor-only files stay out")
     boolean withHiddenTests;
 
     @Option(names = "--only", paramLabel = "FILE[:LINE]", description = "stub only the regions of FILE (or the one whose BEGIN"
@@ -36,9 +38,9 @@ final class SkeletonCommand implements Callable<Integer> {
         SkeletonMaker.Report report = SkeletonMaker.make(new SkeletonMaker.Options(project, out, withHiddenTests, only));
         spec.commandLine().getOut().println("wrote " + out + ": " + report.files() + " files; " + report.regions()
                 + " solution regions in " + report.filesWithRegions() + " files replaced by their stubs; "
-                + (withHiddenTests
-                        ? "instructor-only tests kept"
-                        : report.hiddenLeftOut().size() + " instructor-only test files left out"));
+                + (withHiddenTests ? "hidden tests kept" : report.hiddenLeftOut().size() + " hidden test files left out") + "; "
+                + report.instructorLeftOut().size() + " instructor-only files left out"
+                + (report.studentReadme() ? "; README.md is " + SkeletonMaker.STUDENT_README : ""));
         return Main.OK;
     }
 }

@@ -25,11 +25,20 @@ import viscomp.BadInputException;
 /**
  * Writes the student version of the project: every file of the project (what git tracks, plus new files
  * git does not ignore; without git, everything but {@code target/}, {@code out/} and {@code .git/}) with
- * each solution region replaced by its stub, the instructor-only tests left out, and everything else
- * byte for byte the same, the README and the lab sheets included.
+ * each solution region replaced by its stub, the hidden and the instructor-only tests and docs left out,
+ * the student README in place of the project's, and everything else byte for byte the same, the lab
+ * sheets included.
  *
- * <p>Instructor-only ("hidden") tests: a file under {@code src/test/} that says {@code @Tag("hidden")}
- * (put it on the class: the whole file goes), and everything under {@code src/test/resources/hidden/}.
+ * <p>Hidden tests check the student's code where the student does not see it: a file under {@code src/test/}
+ * that says {@code @Tag("hidden")} (put it on the class: the whole file goes), and everything under
+ * {@code src/test/resources/hidden/}. The autograder's skeleton keeps them ({@code withHiddenTests}).
+ *
+ * <p>Instructor-only files are about the course kit, not the student's code, and are in no skeleton, the
+ * autograder's neither: a test source that says {@code @Tag("instructor")} (the skeleton maker's, the honesty
+ * check's, the points tables' tests) and everything under {@code docs/instructor/}.
+ *
+ * <p>The README: when the project has {@code docs/student/README.md}, that file is the skeleton's
+ * {@code README.md} (its links are read from the skeleton's root) and the project's own README stays out.
  *
  * <p>Nothing is written unless everything can be: the markers of every file are checked first (all
  * problems are reported, each with its file and line), and the skeleton is built in a temporary folder
@@ -41,12 +50,25 @@ public final class SkeletonMaker {
     /** File types whose solution regions are marked ({@code //} comments: Java and GLSL). */
     private static final Set<String> MARKED = Set.of("java", "vert", "frag", "geom", "tesc", "tese", "comp", "glsl");
 
-    /** The JUnit tag of instructor-only test classes ({@code @Tag("hidden")} on the class). */
+    /** The JUnit tag of hidden test classes ({@code @Tag("hidden")} on the class): the autograder's skeleton keeps them. */
     public static final String HIDDEN_TAG = "hidden";
 
-    private static final Pattern HIDDEN_TAG_IN_SOURCE = Pattern.compile("@(?:org\\.junit\\.jupiter\\.api\\.)?Tag\\(\\s*\"" + HIDDEN_TAG
-            + "\"\\s*\\)");
+    /** The JUnit tag of instructor-only test classes ({@code @Tag("instructor")} on the class): in no skeleton. */
+    public static final String INSTRUCTOR_TAG = "instructor";
+
+    /** Instructor-only docs: in no skeleton. */
+    public static final String INSTRUCTOR_DOCS = "docs/instructor/";
+
+    /** The student README: the skeleton's README.md. */
+    public static final String STUDENT_README = "docs/student/README.md";
+
+    private static final Pattern HIDDEN_TAG_IN_SOURCE = tagInSource(HIDDEN_TAG);
+    private static final Pattern INSTRUCTOR_TAG_IN_SOURCE = tagInSource(INSTRUCTOR_TAG);
     private static final Set<String> NEVER_COPIED = Set.of("target", "out", ".git");
+
+    private static Pattern tagInSource(String tag) {
+        return Pattern.compile("@(?:org\\.junit\\.jupiter\\.api\\.|net\\.jqwik\\.api\\.)?Tag\\(\\s*\"" + tag + "\"\\s*\\)");
+    }
 
     /**
      * @param withHiddenTests keep the instructor-only tests: the submission as the autograder sees it (CI's honesty check)
@@ -56,8 +78,12 @@ public final class SkeletonMaker {
      */
     public record Options(Path project, Path out, boolean withHiddenTests, List<String> only) {}
 
-    /** What was written. */
-    public record Report(int files, int regions, int filesWithRegions, List<String> hiddenLeftOut) {}
+    /**
+     * What was written: {@code hiddenLeftOut} the hidden test files left out (none with {@code withHiddenTests}),
+     * {@code instructorLeftOut} the instructor-only files, {@code studentReadme} whether README.md is the student's.
+     */
+    public record Report(int files, int regions, int filesWithRegions, List<String> hiddenLeftOut, List<String> instructorLeftOut,
+            boolean studentReadme) {}
 
     public static Report make(Options options) {
         Path project = options.project().toAbsolutePath().normalize();
@@ -80,9 +106,13 @@ public final class SkeletonMaker {
         // First everything that can go wrong: markers, hidden tests used by the others. Nothing written yet.
         List<String> problems = new ArrayList<>();
         List<String> hidden = new ArrayList<>();
+        List<String> instructor = new ArrayList<>();
         List<String> copied = new ArrayList<>();
+        boolean studentReadme = files.contains(STUDENT_README);
         for (String file : files) {
-            if (!options.withHiddenTests() && isHiddenTest(project, file)) hidden.add(file);
+            if (isInstructorOnly(project, file)) instructor.add(file);
+            else if (!options.withHiddenTests() && isHiddenTest(project, file)) hidden.add(file);
+            else if (studentReadme && file.equals(STUDENT_README)) continue; // it becomes README.md
             else copied.add(file);
         }
         int regions = 0, filesWithRegions = 0;
@@ -108,7 +138,9 @@ public final class SkeletonMaker {
             filesWithRegions += chosen.isEmpty() ? 0 : 1;
             texts.add(new String[] {file, SolutionRegions.skeleton(file, text, chosen::contains)});
         }
-        problems.addAll(hiddenStillUsed(project, hidden, copied));
+        List<String> leftOut = new ArrayList<>(hidden);
+        leftOut.addAll(instructor);
+        problems.addAll(hiddenStillUsed(project, leftOut, copied));
         if (!problems.isEmpty()) {
             String first = problems.get(0);
             throw new BadInputException(problems.size() == 1
@@ -123,7 +155,11 @@ public final class SkeletonMaker {
             for (String file : copied) {
                 Path target = tmp.resolve(file);
                 Files.createDirectories(target.getParent());
-                Files.copy(project.resolve(file), target, StandardCopyOption.COPY_ATTRIBUTES);
+                Path source = studentReadme && file.equals("README.md") ? project.resolve(STUDENT_README) : project.resolve(file);
+                Files.copy(source, target, StandardCopyOption.COPY_ATTRIBUTES);
+            }
+            if (studentReadme && !copied.contains("README.md")) {
+                Files.copy(project.resolve(STUDENT_README), tmp.resolve("README.md"), StandardCopyOption.COPY_ATTRIBUTES);
             }
             for (String[] t : texts) Files.writeString(tmp.resolve(t[0]), t[1], StandardCharsets.UTF_8);
             if (Files.exists(out)) Files.delete(out); // empty, checked above
@@ -138,7 +174,8 @@ public final class SkeletonMaker {
         } finally {
             if (tmp != null) deleteTree(tmp);
         }
-        return new Report(copied.size(), regions, filesWithRegions, hidden);
+        return new Report(copied.size() + (studentReadme && !copied.contains("README.md") ? 1 : 0), regions, filesWithRegions, hidden,
+                instructor, studentReadme);
     }
 
     /** A region chosen with --only: a file, and the line of its BEGIN marker (0: every region of the file). */
@@ -162,7 +199,14 @@ public final class SkeletonMaker {
         return dot >= 0 && MARKED.contains(file.substring(dot + 1).toLowerCase(Locale.ROOT));
     }
 
-    /** An instructor-only test: a test source with {@code @Tag("hidden")}, or anything in src/test/resources/hidden/. */
+    /** An instructor-only file: a test source with {@code @Tag("instructor")}, or anything in docs/instructor/. */
+    public static boolean isInstructorOnly(Path project, String file) {
+        if (file.startsWith(INSTRUCTOR_DOCS)) return true;
+        if (!file.startsWith("src/test/") || !file.endsWith(".java")) return false;
+        return INSTRUCTOR_TAG_IN_SOURCE.matcher(read(project.resolve(file))).find();
+    }
+
+    /** A hidden test: a test source with {@code @Tag("hidden")}, or anything in src/test/resources/hidden/. */
     public static boolean isHiddenTest(Path project, String file) {
         if (file.startsWith("src/test/resources/hidden/")) return true;
         if (!file.startsWith("src/test/") || !file.endsWith(".java")) return false;
@@ -180,7 +224,8 @@ public final class SkeletonMaker {
             String text = read(project.resolve(file));
             for (String c : classes) {
                 if (Pattern.compile("\\b" + Pattern.quote(c) + "\\b").matcher(text).find()) {
-                    problems.add(file + ": uses " + c + ", an instructor-only (@Tag(\"hidden\")) test class that the skeleton leaves out");
+                    problems.add(file + ": uses " + c + ", a hidden (@Tag(\"hidden\")) or instructor-only (@Tag(\"instructor\")) test class"
+                            + " that the skeleton leaves out");
                 }
             }
         }

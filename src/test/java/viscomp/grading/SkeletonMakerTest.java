@@ -18,6 +18,7 @@ import java.util.Set;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -25,6 +26,7 @@ import viscomp.BadInputException;
 import viscomp.cli.Main;
 
 /** The skeleton maker on a small made-up project (no git: the file walk). */
+@Tag("instructor")
 class SkeletonMakerTest {
     @TempDir
     Path dir;
@@ -71,6 +73,9 @@ class SkeletonMakerTest {
         write("src/test/java/demo/InstructorOnlyTest.java",
                 "package demo;\n@org.junit.jupiter.api.Tag(\"hidden\")\nclass InstructorOnlyTest { }\n");
         write("src/test/resources/hidden/answers.txt", "42\n");
+        write("src/test/java/demo/KitTest.java", "package demo;\n@org.junit.jupiter.api.Tag(\"instructor\")\nclass KitTest { }\n");
+        write("docs/instructor/grading.md", "# How the grading works\n");
+        write("docs/sampling.md", "# Sampling\n");
         Files.createDirectories(project.resolve("textures"));
         Files.write(project.resolve("textures/tiny.png"), PNG);
         write(".ci/run", "#!/usr/bin/env bash\necho ci\n");
@@ -125,6 +130,32 @@ class SkeletonMakerTest {
         make(autograder, true, List.of());
         assertTrue(Files.exists(autograder.resolve("src/test/java/demo/InstructorOnlyTest.java")));
         assertTrue(Files.exists(autograder.resolve("src/test/resources/hidden/answers.txt")));
+    }
+
+    @Test
+    void instructorOnlyTestsAndDocsAreInNoSkeletonNotEvenTheAutogradersOne() {
+        for (boolean withHidden : List.of(false, true)) {
+            Path out = dir.resolve("skeleton-" + withHidden);
+            SkeletonMaker.Report report = make(out, withHidden, List.of());
+            assertEquals(List.of("docs/instructor/grading.md", "src/test/java/demo/KitTest.java"), report.instructorLeftOut());
+            assertFalse(Files.exists(out.resolve("src/test/java/demo/KitTest.java")), "the kit's test");
+            assertFalse(Files.exists(out.resolve("docs/instructor")), "docs/instructor/");
+            assertTrue(Files.exists(out.resolve("docs/sampling.md")), "the other docs stay");
+        }
+    }
+
+    @Test
+    void theStudentReadmeIsTheSkeletonsReadmeWhenThereIsOne() throws IOException {
+        Path plain = dir.resolve("plain");
+        assertFalse(make(plain, false, List.of()).studentReadme());
+        assertEquals(Files.readString(project.resolve("README.md")), Files.readString(plain.resolve("README.md")));
+
+        write("docs/student/README.md", "# Your labs\n\nmvn test -Dgroups=textured-quad\n");
+        Path out = dir.resolve("student");
+        SkeletonMaker.Report report = make(out, false, List.of());
+        assertTrue(report.studentReadme());
+        assertEquals("# Your labs\n\nmvn test -Dgroups=textured-quad\n", Files.readString(out.resolve("README.md")));
+        assertFalse(Files.exists(out.resolve("docs/student/README.md")), "one README, at the root");
     }
 
     @Test
