@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -15,6 +16,7 @@ import viscomp.grading.PointsTable.GradedTest;
 import viscomp.grading.PointsTable.Score;
 import viscomp.grading.PointsTable.Sheet;
 
+@Tag("instructor")
 class PointsTableTest {
     @TempDir
     Path project;

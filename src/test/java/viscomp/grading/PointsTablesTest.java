@@ -21,6 +21,7 @@ import viscomp.AtomicFiles;
 import viscomp.grading.PointsTable.GradedTest;
 import viscomp.grading.PointsTable.Sheet;
 import viscomp.grading.junit.Graded;
+import viscomp.grading.junit.GradedCatalog;
 import viscomp.grading.junit.GradingListener;
 import viscomp.texture.Labs;
 
@@ -33,7 +34,7 @@ import viscomp.texture.Labs;
  * <p>{@code mvn test -Dtest=PointsTablesTest -Dviscomp.updatePoints=true} rewrites the tables (and adds a
  * "Points" section to a sheet that has none, before its "Questions").
  */
-@Tag("hidden")
+@Tag("instructor")
 class PointsTablesTest {
     static final Path PROJECT = Path.of(System.getProperty(GradingListener.PROJECT_PROPERTY, ".")).toAbsolutePath();
     static final boolean UPDATE = Boolean.getBoolean("viscomp.updatePoints");

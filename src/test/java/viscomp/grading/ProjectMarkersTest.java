@@ -10,11 +10,13 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.GradingListener;
 
 /** The build fails when a solution marker of the project does not pair up or nests, naming the file and line. */
+@Tag("instructor")
 class ProjectMarkersTest {
 
     @Test

@@ -5,9 +5,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 /** The marker syntax every area uses: the markers below are in string literals, so they are not markers of this file. */
+@Tag("instructor")
 class SolutionRegionsTest {
 
     static String lines(String... lines) {

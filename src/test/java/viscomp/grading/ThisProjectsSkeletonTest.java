@@ -18,7 +18,7 @@ import org.junit.jupiter.api.io.TempDir;
 import viscomp.grading.junit.GradingListener;
 
 /** The skeleton of this project itself (instructor-only: the skeleton has no solution regions left to strip). */
-@Tag("hidden")
+@Tag("instructor")
 class ThisProjectsSkeletonTest {
     @TempDir
     Path dir;

@@ -10,6 +10,7 @@ import java.util.Random;
 
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.extension.ExtendWith;
@@ -27,6 +28,7 @@ import viscomp.gl.GlThread;
  */
 @ExtendWith(GlExtension.class)
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
+@Tag("sampling")
 class GlLevelOfDetailTest {
     /**
      * llvmpipe's largest shortfall of λ: it takes log2 of ρ² piecewise linearly (exponent + mantissa - 1),

@@ -9,6 +9,7 @@ import java.util.stream.Stream;
 
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -38,6 +39,7 @@ import viscomp.gl.GlThread;
  */
 @ExtendWith(GlExtension.class)
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
+@Tag("sampling")
 class GlSamplerAgreementTest {
     private static final float[] LODS = {-2f, -0.25f, 0f, 0.001f, 0.2f, 0.49f, 0.51f, 0.75f, 1f, 1.25f, 1.49f, 1.51f,
             2f, 2.3f, 2.75f, 3f, 3.2f, 4.9f, 7f, 20f};

@@ -14,6 +14,7 @@ import java.util.Random;
 
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.extension.ExtendWith;
@@ -36,6 +37,7 @@ import viscomp.testing.Images;
  */
 @ExtendWith(GlExtension.class)
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
+@Tag("sampling")
 class GlTextureStateTest {
     @TempDir
     Path dir;

@@ -2,6 +2,7 @@ package viscomp.sampling;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -11,6 +12,7 @@ import viscomp.grading.junit.Graded;
  * {@code Sampler.bilinear} (it needs step 1); step 3: {@link Sampler#lambdaBase(int, int, double, double, double, double)}.
  * Every expected value here follows from the OpenGL 4.5 core specification, sections 8.14 and 8.15.
  */
+@Tag("sampling")
 class SamplerGradedTest {
     private static void expectWraps(WrapMode mode, int size, long[] coords, int[] expected) {
         for (int k = 0; k < coords.length; k++) {

@@ -16,6 +16,7 @@ import net.jqwik.api.Tag;
  * sampler steps, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
 @Tag("hidden")
+@Tag("sampling")
 class SamplerPropertiesTest {
     private static final Image TEXTURE = MipPyramidTest.random(13, 6, 9);
     private static final MipPyramid PYRAMID = MipPyramid.build(TEXTURE, PyramidFilter.LANCZOS3, WrapMode.REPEAT);

@@ -8,8 +8,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
+@Tag("sampling")
 class SamplerTest {
     /** A width x height image whose pixel (x, y) (y = 0 the top row) has red x/255 and green y/255. */
     static Image ramp(int width, int height) {

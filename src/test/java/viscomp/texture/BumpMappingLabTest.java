@@ -9,6 +9,7 @@ import java.io.File;
 import java.nio.file.Path;
 import java.time.Duration;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -22,6 +23,7 @@ import viscomp.grading.junit.Graded;
 import viscomp.testing.Images;
 
 @ExtendWith(GlExtension.class)
+@Tag("bump-mapping")
 class BumpMappingLabTest {
     static final int SIZE = 192;
     /** Column c and column MIRROR - c are mirror images across the meridian facing the viewer (x = 0). */

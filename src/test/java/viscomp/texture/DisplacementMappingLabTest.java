@@ -8,6 +8,7 @@ import java.io.File;
 import java.nio.file.Path;
 import java.time.Duration;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -21,6 +22,7 @@ import viscomp.grading.junit.Graded;
 import viscomp.testing.Images;
 
 @ExtendWith(GlExtension.class)
+@Tag("displacement-mapping")
 class DisplacementMappingLabTest {
     static final int SIZE = 192;
 

@@ -11,6 +11,7 @@ import java.nio.file.Path;
 import java.util.List;
 
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -30,6 +31,7 @@ import viscomp.texture.LightMapLab.PointLight;
  * one cache texel a pixel.
  */
 @ExtendWith(GlExtension.class)
+@Tag("light-map")
 class LightMapLabTest {
     static final int TEXELS = 64;
     static final int WIDTH = TEXELS * LightMapLab.TILES_S, HEIGHT = TEXELS * LightMapLab.TILES_T;

@@ -11,6 +11,7 @@ import java.io.File;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -31,6 +32,7 @@ import viscomp.texture.MipmapFiltersLab.Mode;
  * <p>The view is 256 x 256; the horizon lies at row 80 (10 degrees above the centre of a 50-degree view).
  */
 @ExtendWith(GlExtension.class)
+@Tag("mipmap-filters")
 class MipmapFiltersLabTest {
     static final int SIZE = 256;
     static final int TEXELS = 256;

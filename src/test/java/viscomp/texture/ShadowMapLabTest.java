@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -25,6 +26,7 @@ import viscomp.testing.Images;
 import viscomp.texture.ExactShadows.Seen;
 
 @ExtendWith(GlExtension.class)
+@Tag("shadow-map")
 class ShadowMapLabTest {
     static final int SIZE = 256;
     /** The exact shadows of the lab's scene, computed by casting rays (once for the class). */

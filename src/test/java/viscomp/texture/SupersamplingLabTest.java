@@ -7,6 +7,7 @@ import java.awt.image.BufferedImage;
 import java.util.HashSet;
 import java.util.Set;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 
@@ -24,6 +25,7 @@ import viscomp.texture.SupersamplingLab.Mode;
  * exactly the supersampled picture before averaging.
  */
 @ExtendWith(GlExtension.class)
+@Tag("supersampling")
 class SupersamplingLabTest {
     static final int SIZE = 96;
     /** A block of the frame inside the star (centre about (46, 41), radius 15, in a 96 x 96 frame). */

@@ -12,6 +12,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -32,6 +33,7 @@ import viscomp.texture.TextureAsMaterialLab.Mode;
  * the texture is only kd, the highlight alone when it is ka and kd, nothing when it is every coefficient.
  */
 @ExtendWith(GlExtension.class)
+@Tag("texture-as-material")
 class TextureAsMaterialLabTest {
     static final int SIZE = 128;
     static final int COLOUR = 0xff4080; // c = (1, 0.25, 0.5): each channel scaled differently

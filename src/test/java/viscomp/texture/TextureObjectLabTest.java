@@ -8,6 +8,7 @@ import java.awt.image.BufferedImage;
 import java.io.File;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -19,6 +20,7 @@ import viscomp.grading.junit.Graded;
 import viscomp.testing.Images;
 
 @ExtendWith(GlExtension.class)
+@Tag("texture-object")
 class TextureObjectLabTest {
     @TempDir
     Path dir;

@@ -7,6 +7,7 @@ import java.awt.image.BufferedImage;
 import java.io.File;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -25,6 +26,7 @@ import viscomp.texture.TextureShadingLab.Mode;
  * corner to the blue one, so Cf = (red + blue) / 2).
  */
 @ExtendWith(GlExtension.class)
+@Tag("texture-shading")
 class TextureShadingLabTest {
     static final int SIZE = 64;
     /** Pixels one in from each corner, with the corner's vertex colour Cf: bottom-left, bottom-right, top-right, top-left. */

@@ -11,6 +11,7 @@ import java.awt.image.BufferedImage;
 import java.io.File;
 import java.nio.file.Path;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -23,6 +24,7 @@ import viscomp.grading.junit.Graded;
 import viscomp.testing.Images;
 
 @ExtendWith(GlExtension.class)
+@Tag("textured-quad")
 class TexturedQuadLabTest {
     static final int SIZE = 160; // 5 x 5 cells of 32 texels; the snapshot has the texture's size, so texel = pixel
     static final BufferedImage GRID = TextureGenerator.uvGrid(SIZE, SIZE, 5, 5, true);

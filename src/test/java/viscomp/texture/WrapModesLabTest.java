@@ -11,6 +11,7 @@ import java.nio.file.Path;
 import java.util.function.IntUnaryOperator;
 
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
@@ -29,6 +30,7 @@ import viscomp.texture.WrapModesLab.Mode;
  * texel, pixel centres on texel centres, and GL_LINEAR returns every texel exactly.
  */
 @ExtendWith(GlExtension.class)
+@Tag("wrap-modes")
 class WrapModesLabTest {
     static final int TILE = 64;
     static final int SIZE = 3 * TILE;

@@ -50,6 +50,7 @@ import viscomp.grading.GradescopeResults;
  * not run nested classes by itself, and the points table skips them), checked against Gradescope's
  * documented results.json fields.
  */
+@Tag("instructor")
 class GradingListenerTest {
     @TempDir
     static Path dir;

@@ -14,6 +14,7 @@ import java.util.List;
 
 import javax.imageio.ImageIO;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -39,6 +40,7 @@ import viscomp.raytrace.scene.Scene;
 import viscomp.raytrace.scene.SceneObject;
 
 /** {@code --accel bvh|kdtree|none}: the same image, the same rays; and exact counts whatever the number of threads. */
+@Tag("raytrace-bvh")
 class AcceleratedRenderingTest {
     @TempDir
     Path dir;

@@ -11,6 +11,7 @@ import java.util.function.Function;
 import java.util.function.Supplier;
 import java.util.stream.Stream;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
@@ -36,6 +37,7 @@ import viscomp.raytrace.math.Vec3;
  * <p>Ties (several primitives hit at exactly the same t: the soups' duplicates) are not excused: brute force
  * reports the lowest (shape, primitive) of them, and so must every accelerator.
  */
+@Tag("raytrace-bvh")
 class AgreementTest {
     record Structure(String name, Function<List<Shape>, Accelerator> build) {
         @Override

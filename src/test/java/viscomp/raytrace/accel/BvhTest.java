@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -23,6 +24,7 @@ import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Transform;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-bvh")
 class BvhTest {
     private static final float[] UNIT_BOX = {1, 1, 1, 2, 2, 2};
 

@@ -19,6 +19,7 @@ import viscomp.grading.SolutionRegions;
  * change {@link Accelerators#DEFAULT}, and nothing should fail for that.
  */
 @Tag("hidden")
+@Tag("raytrace-bvh")
 class DefaultAcceleratorTest {
     @Test
     void theProjectRendersWithTheBvhAndTheSkeletonWithTheKdTree() throws IOException {

@@ -4,11 +4,13 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-camera")
 class CameraTest {
     private static final Vec3 EYE = new Vec3(1, 2, 3);
     private static final Vec3 LOOK = new Vec3(0.3, -0.2, -1).normalized();

@@ -4,12 +4,14 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
 import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-plane")
 class PlaneTest {
     @Test
     @Graded(lab = "raytrace-plane", points = 2, hint = "Step 1: substitute P0 + tV into P^T N + D = 0 and solve for t")

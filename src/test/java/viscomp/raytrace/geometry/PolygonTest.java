@@ -8,12 +8,14 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
 import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-polygon")
 class PolygonTest {
     /** An L shape (concave) in the plane z = 0: the unit square's notch (0.5..1, 0.5..1) is cut out. */
     private static final double[] LX = {0, 1, 1, 0.5, 0.5, 0};

@@ -8,12 +8,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
 import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-quad")
 class QuadTest {
     // A general (not parallelogram) convex quad in the plane z = 0: P1, P2, P3, P4 counter-clockwise.
     private static final Vec3 P1 = new Vec3(0, 0, 0), P2 = new Vec3(4, 0, 0), P3 = new Vec3(3, 2, 0), P4 = new Vec3(0.5, 3, 0);

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
@@ -13,6 +14,7 @@ import viscomp.grading.junit.Graded;
 import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-sphere")
 class SphereTest {
     private static final Vec3 CENTRE = new Vec3(1, 2, -5);
     private static final double R = 2;

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -11,6 +12,7 @@ import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Transform;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-transform")
 class TransformedShapeTest {
     /** The unit sphere scaled to the ellipsoid x^2/9 + y^2 + z^2/4 = 1 and moved to (1, 0, -10). */
     private static final Transform M = Transform.translate(1, 0, -10).times(Transform.scale(3, 1, 2));

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -12,6 +13,7 @@ import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Transform;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-triangle")
 class TriangleTest {
     /** P0' = (0,0,-2), P1' = (2,0,-2), P2' = (0,2,-2). */
     private static final double[] TRI = {0, 0, -2, 2, 0, -2, 0, 2, -2};

@@ -2,11 +2,13 @@ package viscomp.raytrace.material;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
 import viscomp.raytrace.math.Color;
 
+@Tag("raytrace-textures")
 class CheckerTextureTest {
     private static final Color RED = new Color(1, 0, 0), WHITE = Color.WHITE;
 

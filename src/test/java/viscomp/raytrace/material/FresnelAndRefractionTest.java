@@ -5,11 +5,13 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-recursion")
 class FresnelAndRefractionTest {
     private static Vec3 at(double degreesFromNormal) {
         double a = Math.toRadians(degreesFromNormal);

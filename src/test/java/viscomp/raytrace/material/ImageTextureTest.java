@@ -11,6 +11,7 @@ import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -21,6 +22,7 @@ import viscomp.raytrace.render.RenderResult;
 import viscomp.raytrace.scene.Scene;
 
 /** Image textures through viscomp.sampling: the image appears the right way up, and the lookups are counted. */
+@Tag("raytrace-textures")
 class ImageTextureTest {
     @TempDir
     Path dir;

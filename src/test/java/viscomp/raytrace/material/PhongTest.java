@@ -2,6 +2,7 @@ package viscomp.raytrace.material;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -11,6 +12,7 @@ import viscomp.raytrace.light.PointLight;
 import viscomp.raytrace.math.Color;
 import viscomp.raytrace.math.Vec3;
 
+@Tag("raytrace-shading")
 class PhongTest {
     private static final Vec3 N = Vec3.Y;
     private static final Color KD = new Color(0.8, 0.4, 0.2), KS = new Color(0.5, 0.5, 0.5), WHITE = Color.WHITE;

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -18,6 +19,7 @@ import viscomp.raytrace.scene.RenderKey;
 import viscomp.raytrace.scene.RenderSettings;
 import viscomp.raytrace.scene.Scene;
 
+@Tag("raytrace-recursion")
 class RecursionTest {
     private static final Color SKY = new Color(0.2, 0.4, 0.8);
 

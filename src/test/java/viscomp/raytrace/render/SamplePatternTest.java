@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -20,6 +21,7 @@ import viscomp.raytrace.scene.RenderKey;
 import viscomp.raytrace.scene.RenderSettings;
 import viscomp.raytrace.scene.Scene;
 
+@Tag("raytrace-antialias")
 class SamplePatternTest {
     @Test
     @Graded(lab = "raytrace-antialias", points = 1, hint = "Step 1: a regular k x k grid over the pixel, one sample in the middle of each cell")

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.grading.junit.Graded;
@@ -17,6 +18,7 @@ import viscomp.raytrace.math.Color;
 import viscomp.raytrace.math.Vec3;
 import viscomp.raytrace.scene.Scene;
 
+@Tag("raytrace-shadows")
 class ShadowTest {
     /** An occluding square at height y = 2 over the origin (the test double, not the students' shapes). */
     private static final AxisSquare ROOF = new AxisSquare(1, 2, 0, 0, 1);

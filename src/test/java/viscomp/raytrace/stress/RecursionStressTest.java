@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.raytrace.TestScenes;
@@ -30,6 +31,7 @@ import viscomp.raytrace.scene.Scene;
  * limits end it, and the ray counts must be exactly what they predict: one reflection ray per bounce up to
  * the maximum depth, or up to the bounce whose path weight falls below the minimum.
  */
+@Tag("raytrace-recursion")
 class RecursionStressTest {
     /** Mirrors y = 0 and y = 1, facing each other, with reflectivity kr; a 3x3 image looking down at a slant. */
     private static Scene facingMirrors(Color kr, int maxDepth, double minWeight) {

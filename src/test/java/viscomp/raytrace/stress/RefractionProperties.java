@@ -36,6 +36,7 @@ import viscomp.raytrace.scene.Scene;
  * formulas, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
 @Tag("hidden")
+@Tag("raytrace-recursion")
 class RefractionProperties {
     @Provide
     Arbitrary<Double> angles() {

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.raytrace.TestScenes;
@@ -30,6 +31,7 @@ import viscomp.raytrace.scene.Scene;
  * Refraction at its edges: total internal reflection exactly at and beyond the critical angle, in Snell's law
  * and in the ray tracer (a ray trapped in a slab casts only reflection rays), and the slab's parallel exit.
  */
+@Tag("raytrace-recursion")
 class RefractionStressTest {
     private static final double GLASS = 1.5;
 

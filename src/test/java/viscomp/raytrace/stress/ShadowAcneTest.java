@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.List;
 import java.util.Locale;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.raytrace.TestScenes;
@@ -40,6 +41,7 @@ import viscomp.raytrace.scene.Scene;
  * faces the light and nothing is in between, dark otherwise. Pixels within a margin of a shadow's edge or of
  * the sphere's terminator are not counted (the exact answer there depends on the last digits).
  */
+@Tag("raytrace-shadows")
 class ShadowAcneTest {
     private static final int W = 120, H = 90;
     private static final double[] SCALES = {1e-3, 1e-2, 1e-1, 1, 10, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11};

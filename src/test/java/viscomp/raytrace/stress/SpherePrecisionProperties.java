@@ -30,6 +30,7 @@ import viscomp.raytrace.math.Vec3;
  * formulas, and jqwik, unlike the Jupiter tests, cannot report that as "not done yet".
  */
 @Tag("hidden")
+@Tag("raytrace-sphere")
 class SpherePrecisionProperties {
     private static final double U = Math.ulp(1.0) / 2;
 

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Locale;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.bench.ExactSphere;
@@ -19,6 +20,7 @@ import viscomp.raytrace.math.Vec3;
  * passes 0.095 from the centre, so it cuts a chord of half-length sqrt(0.01 - 0.009025) = 0.0312 and the first
  * hit is at t = x - 0.0312, whatever x is.
  */
+@Tag("raytrace-sphere")
 class SpherePrecisionTest {
     private static final double R = 0.1;
     private static final double OFFSET = 0.095;

@@ -9,6 +9,7 @@ import java.util.Locale;
 import java.util.Random;
 
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.raytrace.accel.Accelerator;
@@ -26,6 +27,7 @@ import viscomp.raytrace.math.Vec3;
  * lets through is counted, the reason the watertight test exists. The rays go through the accelerator the
  * renderer would use ({@link Accelerators#best()}), so they cover it too.
  */
+@Tag("raytrace-triangle")
 class WatertightnessTest {
     /** A mesh, the inside points the rays start from, and the rays' targets. */
     record Trial(ClosedMeshes mesh, List<Vec3> origins, List<Vec3> targets) {}
