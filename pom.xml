@@ -212,6 +212,10 @@
         <artifactId>maven-compiler-plugin</artifactId>
         <version>3.13.0</version>
         <configuration>
+          <!-- Recompile only the sources that changed since their classes were written (the flag reads backwards:
+               true recompiles the whole module, and the tests too, after any change). A student's edit inside a
+               method then costs one file; after renaming or deleting a class or changing a constant, mvn clean. -->
+          <useIncrementalCompilation>false</useIncrementalCompilation>
           <compilerArgs>
             <arg>-Xlint:all,-serial,-processing</arg>
           </compilerArgs>
