@@ -2,6 +2,7 @@ package viscomp.cli;
 
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.util.Optional;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -9,6 +10,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.ScopeType;
 
 import viscomp.BadInputException;
+import viscomp.Stubs;
 
 /**
  * {@code java -jar target/viscomp-labs.jar COMMAND ...}: the labs, the ray tracer, the benchmarks and the
@@ -28,6 +30,9 @@ public final class Main implements java.util.concurrent.Callable<Integer> {
     public static final int OK = 0;
     public static final int FAILED = 1;
     public static final int BAD_INPUT = 2;
+
+    /** How a command reports a student's unwritten step (a stub's message follows): exit code {@link #FAILED}. */
+    public static final String NOT_DONE_YET = "not done yet: ";
 
     @Option(names = "--verbose", scope = ScopeType.INHERIT, description = "print stack traces of errors")
     boolean verbose;
@@ -57,6 +62,11 @@ public final class Main implements java.util.concurrent.Callable<Integer> {
             if (ex instanceof BadInputException) {
                 err.println("error: " + ex.getMessage());
                 return BAD_INPUT;
+            }
+            Optional<String> stub = Stubs.stubMessage(ex);
+            if (stub.isPresent()) {
+                err.println(NOT_DONE_YET + stub.get());
+                return FAILED;
             }
             if (ex instanceof UncheckedIOException) {
                 err.println("error: " + ex.getMessage());

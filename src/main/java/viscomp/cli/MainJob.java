@@ -10,6 +10,7 @@ import java.util.List;
 import javax.imageio.ImageIO;
 
 import viscomp.AtomicFiles;
+import viscomp.Stubs;
 import viscomp.gl.GlLab;
 import viscomp.gl.GlThread;
 import viscomp.gl.GlUnavailableException;
@@ -57,9 +58,14 @@ final class MainJob {
                     result.stats().totalRays(), result.stats().accelerator())});
             return false;
         } catch (RuntimeException e) {
-            rows.add(new String[] {file.toString(), millis(start), "FAILED: " + e.getMessage()});
+            rows.add(new String[] {file.toString(), millis(start), failure(e)});
             return true;
         }
+    }
+
+    /** "NOT DONE YET: Lab N (...) step K: ..." for a student's unwritten step, else "FAILED: " and the message. */
+    private static String failure(RuntimeException e) {
+        return Stubs.stubMessage(e).map(stub -> "NOT DONE YET: " + stub).orElse("FAILED: " + e.getMessage());
     }
 
     /** @return true if something failed */
@@ -77,12 +83,19 @@ final class MainJob {
                     fresh.selectMode(mode.id());
                     Path file = outDir.resolve("labs").resolve(fresh.name() + "-" + fresh.mode().id() + ".png");
                     long start = System.nanoTime();
+                    Stubs.clearReached();
                     try {
                         BufferedImage image = Snapshots.renderSelectedMode(gl, fresh, 512, 512, 2, Duration.ofMinutes(2));
+                        if (!Stubs.reached().isEmpty()) {
+                            // A GLSL stub's magenta placeholder is no snapshot: not written, and the job fails.
+                            rows.add(new String[] {file.toString(), millis(start), "NOT DONE YET: " + Stubs.reached().get(0)});
+                            failed = true;
+                            continue;
+                        }
                         AtomicFiles.write(file, o -> ImageIO.write(image, "png", o));
                         rows.add(new String[] {file.toString(), millis(start), "ok"});
                     } catch (RuntimeException e) {
-                        rows.add(new String[] {file.toString(), millis(start), "FAILED: " + e.getMessage()});
+                        rows.add(new String[] {file.toString(), millis(start), failure(e)});
                         failed = true;
                     }
                 }

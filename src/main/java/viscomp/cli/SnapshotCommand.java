@@ -15,6 +15,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 import viscomp.AtomicFiles;
+import viscomp.Stubs;
 import viscomp.gl.GlLab;
 import viscomp.gl.GlThread;
 import viscomp.gl.GlUnavailableException;
@@ -47,10 +48,17 @@ final class SnapshotCommand implements Callable<Integer> {
         GlLab<?> lab = Labs.byName(labName);
         options.applyTo(lab);
         BufferedImage image;
+        Stubs.clearReached();
         try (GlThread gl = GlThread.start()) {
             image = Snapshots.renderSelectedMode(gl, lab, wh[0], wh[1], Math.max(1, frames), Duration.ofMinutes(2));
         } catch (GlUnavailableException e) {
             spec.commandLine().getErr().println("error: " + e.getMessage());
+            return Main.FAILED;
+        }
+        // A GLSL stub paints magenta instead of throwing: a picture of the placeholder is no result (`demo` shows it live).
+        if (!Stubs.reached().isEmpty()) {
+            spec.commandLine().getErr().println(Main.NOT_DONE_YET + Stubs.reached().get(0) + " (no image written; `demo " + lab.name()
+                    + "` shows the placeholder)");
             return Main.FAILED;
         }
         AtomicFiles.write(out, o -> ImageIO.write(image, "png", o));

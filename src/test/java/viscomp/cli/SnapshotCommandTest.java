@@ -17,6 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 
 import viscomp.gl.GlExtension;
 import viscomp.gl.Shaders;
+import viscomp.grading.SolutionRegions;
 import viscomp.testing.Cli;
 
 /** The snapshot command end to end (it makes its own GL context, as the jar does). */
@@ -51,6 +52,23 @@ class SnapshotCommandTest {
         assertEquals(2, r.code(), r.err());
         assertTrue(r.err().contains("shaders/textured-quad/quad.frag:5"), "file and line: " + r.err());
         assertFalse(Files.exists(png));
+    }
+
+    @Test
+    void aGlslPlaceholderIsNotDoneYetNamingTheStepWithExitCodeOneAndNoImage() throws Exception {
+        // The student's version of lab 5's fragment shader: its solution region replaced by the magenta stub.
+        String solution = Shaders.read("shaders/texture-shading/quad.frag");
+        String student = SolutionRegions.skeleton("quad.frag", solution, region -> true);
+        Path shaders = dir.resolve("shaders");
+        Files.createDirectories(shaders.resolve("texture-shading"));
+        Files.writeString(shaders.resolve("texture-shading/quad.frag"), student);
+        Files.copy(Path.of("src/main/resources/shaders/texture-shading/quad.vert"), shaders.resolve("texture-shading/quad.vert"));
+        Path png = dir.resolve("replace.png");
+        Cli.Result r = Cli.run("snapshot", "texture-shading", "--mode", "replace", "--shaders", shaders.toString(), "--out",
+                png.toString());
+        assertEquals(1, r.code(), r.err());
+        assertTrue(r.err().startsWith("not done yet: Lab 5 (texture-shading) step 2"), r.err());
+        assertFalse(Files.exists(png), "no picture of the placeholder");
     }
 
     @Test
