@@ -23,6 +23,13 @@
     <viscomp.grading.out>${project.build.directory}/grading</viscomp.grading.out>
     <!-- The main class, once: exec:java reads this property, and the runnable jar's manifest names it. -->
     <exec.mainClass>viscomp.cli.Main</exec.mainClass>
+    <!-- The build's start as an instant: ConsoleScore ignores a results.json older than this run. -->
+    <maven.build.timestamp.format>yyyy-MM-dd'T'HH:mm:ss'Z'</maven.build.timestamp.format>
+    <!-- Surefire's own lines per test class and its stack traces on the console: off (the grading listener prints a
+         line per class and ConsoleScore the failures and the score); -Dviscomp.verbose=true turns them back on. -->
+    <viscomp.surefire.quiet>true</viscomp.surefire.quiet>
+    <viscomp.verbose>false</viscomp.verbose>
+    <viscomp.enforcePluginVersions.skip>true</viscomp.enforcePluginVersions.skip>
   </properties>
 
   <dependencyManagement>
@@ -73,6 +80,12 @@
       <groupId>me.tongfei</groupId>
       <artifactId>progressbar</artifactId>
       <version>0.10.2</version>
+    </dependency>
+    <!-- The grading report, target/grading/report.html (viscomp.grading.HtmlReport). -->
+    <dependency>
+      <groupId>com.j2html</groupId>
+      <artifactId>j2html</artifactId>
+      <version>1.6.0</version>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -199,6 +212,16 @@
                 <requireMavenVersion>
                   <version>[3.8.7,)</version>
                 </requireMavenVersion>
+              </rules>
+            </configuration>
+          </execution>
+          <!-- The plugin-versions rule costs about half a second of every build: CI checks it (profile ci, below). -->
+          <execution>
+            <id>enforce-plugin-versions</id>
+            <goals><goal>enforce</goal></goals>
+            <configuration>
+              <skip>${viscomp.enforcePluginVersions.skip}</skip>
+              <rules>
                 <requirePluginVersions>
                   <message>every plugin needs its version in pom.xml (pluginManagement for the default lifecycle's)</message>
                 </requirePluginVersions>
@@ -232,11 +255,21 @@
           <!-- The limit for the whole run: runaway student code cannot hold the grader forever. -->
           <forkedProcessTimeoutInSeconds>1500</forkedProcessTimeoutInSeconds>
           <trimStackTrace>true</trimStackTrace>
+          <!-- Failures do not stop the build here: the grading execution below prints the score after Surefire's
+               summary, as the last lines, and then fails the build if a test failed, none ran, or the run broke off. -->
+          <testFailureIgnore>true</testFailureIgnore>
+          <statelessTestsetInfoReporter implementation="org.apache.maven.plugin.surefire.extensions.SurefireStatelessTestsetInfoReporter">
+            <disable>${viscomp.surefire.quiet}</disable>
+          </statelessTestsetInfoReporter>
           <argLine>-Xmx4g -Djava.awt.headless=false</argLine>
           <systemPropertyVariables>
             <viscomp.gl.required>${viscomp.gl.required}</viscomp.gl.required>
             <viscomp.grading.out>${viscomp.grading.out}</viscomp.grading.out>
             <viscomp.project.dir>${project.basedir}</viscomp.project.dir>
+            <viscomp.grading.console>progress</viscomp.grading.console>
+            <viscomp.verbose>${viscomp.verbose}</viscomp.verbose>
+            <viscomp.grading.groups>${groups}</viscomp.grading.groups>
+            <viscomp.grading.test>${test}</viscomp.grading.test>
           </systemPropertyVariables>
         </configuration>
       </plugin>
@@ -247,6 +280,26 @@
         <configuration>
           <cleanupDaemonThreads>false</cleanupDaemonThreads>
         </configuration>
+        <executions>
+          <!-- Right after Surefire (same phase, declared after it): the score as the last lines of mvn test, and the
+               build's verdict (viscomp.grading.ConsoleScore). Skipped with the tests. -->
+          <execution>
+            <id>grading</id>
+            <phase>test</phase>
+            <goals><goal>java</goal></goals>
+            <configuration>
+              <mainClass>viscomp.grading.ConsoleScore</mainClass>
+              <arguments>
+                <argument>--results</argument>
+                <argument>${viscomp.grading.out}/results.json</argument>
+                <argument>--project</argument>
+                <argument>${project.basedir}</argument>
+                <argument>--since</argument>
+                <argument>${maven.build.timestamp}</argument>
+              </arguments>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
@@ -288,6 +341,32 @@
   </build>
 
   <profiles>
+    <!-- CI (the environment variable CI=true, as .ci/run has it): the checks a student's loop need not pay for. -->
+    <profile>
+      <id>ci</id>
+      <activation>
+        <property>
+          <name>env.CI</name>
+          <value>true</value>
+        </property>
+      </activation>
+      <properties>
+        <viscomp.enforcePluginVersions.skip>false</viscomp.enforcePluginVersions.skip>
+      </properties>
+    </profile>
+    <!-- -Dviscomp.verbose=true: Surefire's own console lines and stack traces as well, and the tests' diagnostic prints. -->
+    <profile>
+      <id>verbose</id>
+      <activation>
+        <property>
+          <name>viscomp.verbose</name>
+          <value>true</value>
+        </property>
+      </activation>
+      <properties>
+        <viscomp.surefire.quiet>false</viscomp.surefire.quiet>
+      </properties>
+    </profile>
     <!-- JMH microbenchmarks (src/jmh/java): mvn -Pjmh compile, then run org.openjdk.jmh.Main on the test
          class path (README, "Accuracy"), or mvn -Pjmh -DskipTests package and run it from the jar (README,
          "Acceleration"). Only in this profile, so the normal build, the tests and the jar are unaffected. -->

@@ -13,20 +13,23 @@ public final class GradedTestFailure extends AssertionFailedError {
     private static final long serialVersionUID = 1L;
     private final transient Throwable original;
     private final String stub;
+    private final String needs;
     private final String withoutHint;
 
     private GradedTestFailure(String message, Object expected, Object actual, Throwable cause, Throwable original, String stub,
-            String withoutHint) {
+            String needs, String withoutHint) {
         super(message, expected, actual, cause);
         this.original = original;
         this.stub = stub;
+        this.needs = needs;
         this.withoutHint = withoutHint;
     }
 
-    private GradedTestFailure(String message, Throwable cause, Throwable original, String stub, String withoutHint) {
+    private GradedTestFailure(String message, Throwable cause, Throwable original, String stub, String needs, String withoutHint) {
         super(message, cause);
         this.original = original;
         this.stub = stub;
+        this.needs = needs;
         this.withoutHint = withoutHint;
     }
 
@@ -36,18 +39,18 @@ public final class GradedTestFailure extends AssertionFailedError {
      *                    itself: then the failure's own message is kept beside it
      */
     static GradedTestFailure of(Graded graded, Throwable original, String stub, boolean placeholder) {
-        String base = stub == null
-                ? describe(original)
-                : GradingExtension.NOT_DONE_YET + stub + (placeholder ? "\n" + describe(original) : "");
+        String needs = stub == null ? null : StepOf.needs(graded, stub).orElse(null);
+        String start = needs == null ? GradingExtension.NOT_DONE_YET : "needs " + needs + " first: ";
+        String base = stub == null ? describe(original) : start + stub + (placeholder ? "\n" + describe(original) : "");
         String message = base + GradedMark.of(graded.lab(), graded.points(), graded.hint());
         GradedTestFailure failure;
         if (original instanceof AssertionFailedError a && a.isExpectedDefined() && a.isActualDefined()) {
             failure = new GradedTestFailure(message, a.getExpected().getValue(), a.getActual().getValue(), a.getCause(), original, stub,
-                    base);
+                    needs, base);
         } else if (original instanceof AssertionError) {
-            failure = new GradedTestFailure(message, original.getCause(), original, stub, base);
+            failure = new GradedTestFailure(message, original.getCause(), original, stub, needs, base);
         } else {
-            failure = new GradedTestFailure(message, original, original, stub, base); // an error: keep it as the cause
+            failure = new GradedTestFailure(message, original, original, stub, needs, base); // an error: keep it as the cause
         }
         if (original instanceof AssertionError) failure.setStackTrace(original.getStackTrace());
         for (Throwable s : original.getSuppressed()) failure.addSuppressed(s);
@@ -70,7 +73,12 @@ public final class GradedTestFailure extends AssertionFailedError {
         return stub;
     }
 
-    /** The message without the lab, points and hint: "not done yet: ..." for a stub, else the failure's. */
+    /** The other step the test ran into first ("raytrace-camera step 1"), or null: its own step is not the one to blame. */
+    public String needs() {
+        return needs;
+    }
+
+    /** The message without the lab, points and hint: "not done yet: ..." or "needs LAB step K first: ..." for a stub, else the failure's. */
     public String messageWithoutHint() {
         return withoutHint;
     }

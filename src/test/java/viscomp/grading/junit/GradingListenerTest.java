@@ -44,6 +44,7 @@ import org.junit.platform.launcher.core.LauncherFactory;
 import viscomp.Stubs;
 import viscomp.grading.GradedMark;
 import viscomp.grading.GradescopeResults;
+import viscomp.grading.PointsTable;
 
 /**
  * The grading listener and extension on a run of made-up tests (the static classes below: Surefire does
@@ -65,6 +66,7 @@ class GradingListenerTest {
     static volatile Path resultsDuringRun;
     static final java.util.concurrent.CountDownLatch runawayStopped = new java.util.concurrent.CountDownLatch(1);
     static volatile JsonNode seenDuringRun;
+    static Path imagesDir;
 
     // ---- the made-up tests -----------------------------------------------------------------------------
 
@@ -159,6 +161,22 @@ class GradingListenerTest {
         }
 
         @Test
+        @Graded(lab = "fixture-c", points = 1, hint = "Step 2: the colour, once the texture exists")
+        void runsIntoAnEarlierStepsStub() {
+            throw new UnsupportedOperationException("Lab 9 (fixture-c) step 1: create the texture");
+        }
+
+        @Test
+        @Graded(lab = "fixture-a", points = 1, hint = "Step 3: the picture")
+        void writesItsImagesAndFails() throws IOException {
+            for (String kind : List.of("expected", "actual", "diff")) {
+                javax.imageio.ImageIO.write(new java.awt.image.BufferedImage(4, 4, java.awt.image.BufferedImage.TYPE_INT_RGB), "png",
+                        imagesDir.resolve("fixture-picture-" + kind + ".png").toFile());
+            }
+            fail("fixture-picture: 16 pixels differ");
+        }
+
+        @Test
         void ungradedRunsIntoAStub() {
             throw new UnsupportedOperationException("Lab 9 (fixture-c) step 3: write the step");
         }
@@ -189,12 +207,29 @@ class GradingListenerTest {
 
     // ---- the run ---------------------------------------------------------------------------------------
 
+    /** The whole labs as the catalog would find them: the fixtures' graded tests, and one more of fixture-a's that this run leaves out. */
+    static List<PointsTable.GradedTest> catalog() {
+        List<PointsTable.GradedTest> all = new java.util.ArrayList<>();
+        for (Class<?> c : List.of(Fixture.class, HiddenFixture.class, BrokenFixture.class)) {
+            for (java.lang.reflect.Method m : c.getDeclaredMethods()) {
+                Graded g = m.getAnnotation(Graded.class);
+                if (g != null) all.add(new PointsTable.GradedTest(g.lab(), g.points(), g.hint(), c.getName(), m.getName(), false));
+            }
+        }
+        all.add(new PointsTable.GradedTest("fixture-a", 2, "Step 9: elsewhere", "demo.ElsewhereTest", "notInThisRun", false));
+        return all;
+    }
+
     @BeforeAll
     static void runTheFixtures() throws IOException {
         Path out = dir.resolve("grading");
         resultsDuringRun = out.resolve("results.json");
+        imagesDir = dir.resolve("image-failures");
+        java.nio.file.Files.createDirectories(imagesDir);
+        java.nio.file.Files.writeString(imagesDir.resolve("stale-from-an-earlier-run-actual.png"), "old");
         ByteArrayOutputStream text = new ByteArrayOutputStream();
-        GradingListener listener = new GradingListener(out, dir, new PrintStream(text, true, StandardCharsets.UTF_8));
+        GradingListener listener = new GradingListener(out, dir, imagesDir, new PrintStream(text, true, StandardCharsets.UTF_8),
+                GradingListenerTest::catalog, true, null);
         TestExecutionListener outcomes = new TestExecutionListener() {
             @Override
             public void executionFinished(TestIdentifier id, TestExecutionResult result) {
@@ -264,7 +299,7 @@ class GradingListenerTest {
 
     @Test
     void everyGradedTestOfTheRunIsInTheFileAndNoUngradedOne() {
-        assertEquals(15, byName.size(), "graded tests: " + byName.keySet());
+        assertEquals(17, byName.size(), "graded tests: " + byName.keySet());
         assertFalse(byName.keySet().stream().anyMatch(n -> n.contains("ungraded")), byName.keySet().toString());
         assertEquals("fixture-a: GradingListenerTest.Fixture.passes", test("passes").get("name").asText());
     }
@@ -286,7 +321,7 @@ class GradingListenerTest {
     @Test
     void aFailureSaysWhatWasExpectedWhatWasSeenWhereAndWhichStepToLookAt() {
         String output = test("failsAnAssertion").get("output").asText();
-        assertTrue(output.startsWith("FAILED (0 of 1 point): the answer at pixel (3, 4) ==> expected: <42> but was: <41>"), output);
+        assertTrue(output.startsWith("FAILED (0 of 1 point): the answer at pixel (3, 4)\nexpected: 42\nseen:     41"), output);
         assertTrue(output.contains("where: in the test, GradingListenerTest.Fixture.failsAnAssertion (GradingListenerTest.java:"), output);
         assertTrue(output.contains("hint: Step 2: the answer"), output);
         assertEquals("Step 2: the answer", test("failsAnAssertion").get("extra_data").get("hint").asText());
@@ -343,20 +378,75 @@ class GradingListenerTest {
         assertTrue(self != null, "the running test is already listed: " + seenDuringRun);
         assertEquals(0.0, self.get("score").asDouble(), "a test starts at zero");
         assertEquals("not-run", self.get("extra_data").get("outcome").asText());
-        assertEquals(15, seenDuringRun.get("tests").size(), "every graded test of the plan is listed from the start");
+        assertEquals(17, seenDuringRun.get("tests").size(), "every graded test of the plan is listed from the start");
         assertOutcome("seesItselfUnfinishedInTheFile", "passed", 1);
     }
 
     @Test
-    void theTotalAndTheTablePerLabAddUp() {
+    void theTotalAndTheTablePerLabAddUpAndComeLast() {
         // passes 2 + seesItself 1 + instructorOnly 1 + hasOnlyGoodCases 1
         assertEquals(5.0, results.get("score").asDouble());
-        assertEquals(20.0, results.get("extra_data").get("max_score").asDouble());
-        assertEquals(4.0, results.get("extra_data").get("labs").get("fixture-a").get("score").asDouble());
-        assertTrue(console.contains("[grading] 5 of 20 points"), console);
-        assertTrue(console.matches("(?s).*fixture-a\\s+3 / 4\\s+4 / 5.*"), console);
+        assertEquals(22.0, results.get("extra_data").get("max_score").asDouble());
+        JsonNode a = results.get("extra_data").get("labs").get("fixture-a");
+        assertEquals(4.0, a.get("score").asDouble());
+        assertEquals(5, a.get("tests").asInt());
+        assertEquals(6, a.get("lab_tests").asInt(), "the catalog's fixture-a has a test this run left out");
+        assertEquals(8.0, a.get("lab_points").asDouble());
+        assertTrue(console.contains("[grading] 5 of 24 points in a partial run: some graded tests of these labs did not run"), console);
+        assertTrue(console.matches("(?s).*\n  fixture-a +4 of 8 points +5 of 6 tests run, 3 passed\n.*"), console);
+        assertTrue(console.matches("(?s).*\n  fixture-b +0 of 6 points +all 4 tests run, 0 passed\n.*"), console);
         assertTrue(console.contains("graded tests that did not pass:") && console.contains("hint: Step 2: the answer"), console);
+        List<String> lines = console.strip().lines().toList();
+        assertTrue(lines.get(lines.size() - 1).matches("  total +5 of 24 points"), "the total is the last line: " + console);
         assertTrue(results.get("output").asText().contains("fixture-c"), "the table is the submission's output too");
+    }
+
+    @Test
+    void aTestThatRunsIntoAnotherStepsStubNeedsThatStepFirst() {
+        assertOutcome("runsIntoAnEarlierStepsStub", "needs-step", 0);
+        JsonNode t = test("runsIntoAnEarlierStepsStub");
+        assertEquals("fixture-c step 1", t.get("extra_data").get("needs").asText());
+        String output = t.get("output").asText();
+        assertTrue(
+                output.startsWith(
+                        "NEEDS ANOTHER STEP (0 of 1 point): needs fixture-c step 1 first: Lab 9 (fixture-c) step 1: create the texture"),
+                output);
+        assertTrue(output.contains("hint, once that step is written: Step 2: the colour"), output);
+        assertOutcome("runsIntoAStub", "not-done", 0); // its own step 3: not done yet, no other step to blame
+    }
+
+    @Test
+    void theImagesATestWroteAreListedWithItAndTheReportShowsThemSideBySide() throws IOException {
+        JsonNode images = test("writesItsImagesAndFails").get("extra_data").get("images");
+        assertEquals(List.of("image-failures/fixture-picture-actual.png", "image-failures/fixture-picture-diff.png",
+                "image-failures/fixture-picture-expected.png"),
+                List.of(images.get(0).asText(), images.get(1).asText(), images.get(2).asText()));
+        assertFalse(java.nio.file.Files.exists(imagesDir.resolve("stale-from-an-earlier-run-actual.png")), "stale images are cleared");
+        assertTrue(test("failsAnAssertion").get("extra_data").get("images") == null, "a test that wrote none lists none");
+        String html = java.nio.file.Files.readString(dir.resolve("grading/report.html"));
+        int expected = html.indexOf("src=\"../image-failures/fixture-picture-expected.png\"");
+        int actual = html.indexOf("src=\"../image-failures/fixture-picture-actual.png\"");
+        int diff = html.indexOf("src=\"../image-failures/fixture-picture-diff.png\"");
+        assertTrue(expected > 0 && expected < actual && actual < diff, "expected, actual, diff in that order: " + html);
+        assertTrue(html.contains("hint: ") && html.contains("Step 2: the answer") && html.contains("fixture-picture: 16 pixels differ"),
+                html);
+        assertTrue(html.contains("<title>viscomp-labs: 5 of 24 points</title>"), html);
+    }
+
+    @Test
+    void theRunSaysHowEveryTestWentGradedOrNotAndEachClassGetsALine() {
+        JsonNode run = results.get("extra_data").get("run");
+        assertTrue(run.get("finished").asBoolean());
+        assertEquals(run.get("tests").asInt(), run.get("passed").asInt() + run.get("failed").asInt() + run.get("skipped").asInt());
+        JsonNode ungradedFailures = run.get("ungraded_failures");
+        assertEquals(1, ungradedFailures.size(), ungradedFailures.toString());
+        assertEquals("GradingListenerTest.Fixture.ungradedFailsForAnotherReason", ungradedFailures.get(0).get("name").asText());
+        assertTrue(ungradedFailures.get(0).get("where").asText().contains("GradingListenerTest.java:"), ungradedFailures.toString());
+        assertTrue(console.contains("tests that are not graded and failed") && console.contains("a real failure"), console);
+        assertTrue(
+                console.matches(
+                        "(?s).*  GradingListenerTest.Fixture +\\d+ tests: \\d+ passed, \\d+ FAILED, \\d+ not done yet, \\d+ skipped\n.*"),
+                console);
     }
 
     @Test
