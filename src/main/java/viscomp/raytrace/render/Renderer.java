@@ -100,8 +100,15 @@ public final class Renderer {
     /** The average of k x k samples in pixel (x, y): "average the supersamples to find the pixel colour". */
     static Color samplePixel(Camera camera, RayTracer tracer, int x, int y, Antialiasing pattern, int k, double[] offsets,
             TraceContext ctx) {
-        if (pattern == Antialiasing.JITTERED) SamplePattern.jittered(k, ctx.random, offsets);
-        else SamplePattern.regular(k, offsets);
+        // One regular sample is the pixel centre: a render at 1 sample a pixel needs no antialiasing step.
+        if (k == 1 && pattern != Antialiasing.JITTERED) {
+            offsets[0] = 0.5;
+            offsets[1] = 0.5;
+        } else if (pattern == Antialiasing.JITTERED) {
+            SamplePattern.jittered(k, ctx.random, offsets);
+        } else {
+            SamplePattern.regular(k, offsets);
+        }
         double r = 0, g = 0, b = 0;
         int n = k * k;
         for (int i = 0; i < n; i++) {

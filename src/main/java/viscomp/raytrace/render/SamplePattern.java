@@ -3,13 +3,20 @@ package viscomp.raytrace.render;
 import viscomp.raytrace.math.RandomStream;
 
 /**
- * Where in a pixel the supersamples go: offsets (dx, dy) in [0, 1)^2 from the pixel's corner.
- * "Compute the picture at a higher resolution, average the supersamples to find the pixel colour."
+ * Where in a pixel the supersamples go. "Compute the picture at a higher resolution, average the supersamples
+ * to find the pixel colour."
+ *
+ * <p>The layout of {@code offsets}, the same for both patterns: k x k samples, row by row, two numbers each, so
+ * the array holds 2 k^2 doubles. Sample n = j k + i, in column i and row j of the grid (i, j from 0 to k - 1), is
+ * at {@code (offsets[2 n], offsets[2 n + 1])} = (dx, dy), measured in pixels from the pixel's top-left corner:
+ * dx to the right, dy down the image (raster y), each in [0, 1). The renderer casts the ray through raster point
+ * (x + dx, y + dy). For k = 3: offsets[0], offsets[1] is cell (0, 0) at the top left; offsets[4], offsets[5] is
+ * cell (2, 0) at the top right; offsets[6], offsets[7] is cell (0, 1), the first of the second row.
  */
 public final class SamplePattern {
     private SamplePattern() {}
 
-    /** Regular k x k grid: sample (i, j) at the centre of cell (i, j), ((i + 1/2) / k, (j + 1/2) / k). */
+    /** Regular k x k grid: sample (i, j) at the centre of cell (i, j), ((i + 1/2) / k, (j + 1/2) / k), laid out as above. */
     public static void regular(int k, double[] offsets) {
         // BEGIN SOLUTION
         // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-antialias) step 1: a regular k x k grid of sample positions in the pixel");
@@ -22,7 +29,7 @@ public final class SamplePattern {
         // END SOLUTION
     }
 
-    /** Jittered (stratified) k x k: one sample at a uniformly random place inside each cell, ((i + xi) / k, (j + xi') / k). */
+    /** Jittered (stratified) k x k: one sample at a random place in each cell, ((i + xi) / k, (j + xi') / k), laid out as above. */
     public static void jittered(int k, RandomStream random, double[] offsets) {
         // BEGIN SOLUTION
         // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-antialias) step 2: one random sample inside each cell of the k x k grid");
