@@ -7,6 +7,8 @@ import com.jogamp.opengl.GL3;
 
 import java.io.File;
 import java.nio.FloatBuffer;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 
 import viscomp.gl.Counters;
 import viscomp.gl.Frame;
@@ -80,7 +82,11 @@ public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
         topRowFirst = image.topRowFirst();
 
         // Step 1: create a texture object and specify a texture for that object
-        createTextureObject(gl, image);
+        try {
+            createTextureObject(gl, image);
+        } catch (IndexOutOfBoundsException e) {
+            throw rowAlignmentTrap(e, image); // JOGL's own words name no GL setting
+        }
         counters.increment(Counters.TEXTURE_UPLOADS);
 
         // Step 2: indicate how the texture is to be applied to each pixel
@@ -103,6 +109,34 @@ public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
                 GL_UNSIGNED_BYTE, image.bgr());
         gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4); // back to GL's default for whoever uploads next
         // END SOLUTION
+    }
+
+    /** JOGL's check that a buffer holds what glTexImage2D will read: "Required 15199 remaining bytes in buffer, only had 15150". */
+    private static final Pattern SHORT_BUFFER = Pattern.compile("Required (\\d+) remaining bytes in buffer, only had (\\d+)");
+
+    /**
+     * Step 1's trap in a sentence: JOGL refuses a glTexImage2D that would read past the end of the buffer, and with
+     * GL_UNPACK_ALIGNMENT at its default of 4 that is what packed rows whose length is not a multiple of 4 make it do
+     * (each row but the last padded to the next multiple of 4). Any other exception is passed on unchanged.
+     */
+    static RuntimeException rowAlignmentTrap(IndexOutOfBoundsException e, TextureImage image) {
+        Matcher m = SHORT_BUFFER.matcher(String.valueOf(e.getMessage()));
+        if (!m.find()) return e;
+        int row = image.rowBytes();
+        int padded = (row + 3) / 4 * 4;
+        String why = row % 4 != 0
+                ? String.format("its rows are %d bytes (3 x %d texels, packed), but with GL_UNPACK_ALIGNMENT at its default"
+                        + " of 4 OpenGL starts every row on a multiple of 4 bytes, %d apart, and so reads past the end of"
+                        + " the image. Call glPixelStorei(GL_UNPACK_ALIGNMENT, 1) before glTexImage2D for such an image"
+                        + " (and set it back to 4 after)", row, image.width(), padded)
+                : String.format("the image is %d x %d texels of 3 bytes (%d bytes): check the width, height, format and"
+                        + " type given to glTexImage2D, and GL_UNPACK_ALIGNMENT", image.width(), image.height(),
+                        row * image.height());
+        IndexOutOfBoundsException explained = new IndexOutOfBoundsException(String.format(
+                "Lab 2, step 1: glTexImage2D would read %s bytes from a buffer of %s: %s",
+                m.group(1), m.group(2), why));
+        explained.initCause(e);
+        return explained;
     }
 
     /** Step 2: the bound texture's parameters: the mode's filter, clamped to the edge. Again when the mode changes. */

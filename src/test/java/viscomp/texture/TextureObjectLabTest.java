@@ -1,8 +1,14 @@
 package viscomp.texture;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static com.jogamp.opengl.GL.*;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 import static viscomp.testing.Images.assertSimilar;
+
+import com.jogamp.opengl.GL3;
 
 import java.awt.image.BufferedImage;
 import java.io.File;
@@ -85,5 +91,33 @@ class TextureObjectLabTest {
             assertEquals(expected, seen, 2, "LINEAR at pixel (" + p[0] + ", " + p[1] + ") next to the border: expected the edge texel's "
                     + expected + " (clamped to the edge), saw " + seen + " (blended with the opposite edge?)");
         }
+    }
+
+    @Test
+    void aRowAlignmentMistakeIsExplainedAsGlUnpackAlignmentNotAsJoglsBufferSize(GlThread gl) {
+        // What a student's Step 1 without glPixelStorei meets: JOGL refuses to read 303-byte rows 304 bytes apart.
+        TextureImage image = TextureImage.fromImage(TextureGenerator.uvGrid(101, 50, 4, 2, true), true);
+        IndexOutOfBoundsException jogl = gl.call(g -> {
+            int[] id = new int[1];
+            g.glGenTextures(1, id, 0);
+            g.glBindTexture(GL_TEXTURE_2D, id[0]);
+            g.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+            try {
+                g.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 101, 50, 0, GL3.GL_BGR, GL_UNSIGNED_BYTE, image.bgr());
+                return null;
+            } catch (IndexOutOfBoundsException e) {
+                return e;
+            } finally {
+                g.glDeleteTextures(1, id, 0);
+            }
+        });
+        assertNotNull(jogl, "JOGL refuses a glTexImage2D that would read past the end of the buffer");
+        String message = TextureObjectLab.rowAlignmentTrap(jogl, image).getMessage();
+        for (String words : new String[] {"would read 15199 bytes from a buffer of 15150", "rows are 303 bytes", "304 apart",
+                "glPixelStorei(GL_UNPACK_ALIGNMENT, 1)"}) {
+            assertTrue(message.contains(words), "the message says \"" + words + "\": " + message);
+        }
+        IndexOutOfBoundsException other = new IndexOutOfBoundsException("Index 7 out of bounds for length 4");
+        assertSame(other, TextureObjectLab.rowAlignmentTrap(other, image), "any other exception passes unchanged");
     }
 }
