@@ -95,7 +95,7 @@ class PointsTablesTest {
                 ? sheet.slug() + "-*"
                 : sheet.slug();
         String section = "## Points\n\n"
-                + "A graded test earns its points when it passes (`mvn test` prints the table; README, \"Grading\").\n\n"
+                + "A graded test earns its points when it passes (the last lines of `mvn test` are the table).\n\n"
                 + "<!-- graded-tests " + label + ": generated from the @Graded tests by PointsTablesTest -->\n"
                 + PointsTable.sheet(label, tests) + "<!-- end graded-tests -->\n\n";
         int questions = text.indexOf("\n## Questions");

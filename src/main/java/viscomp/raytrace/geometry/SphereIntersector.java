@@ -34,7 +34,8 @@ public enum SphereIntersector {
     /**
      * Ray Tracing Gems, ch. 7 (Haines, Guenther and Akenine-Moeller 2019, "Precision Improvements for
      * Ray/Sphere Intersection"): the discriminant from the vector difference f - (f.V / V.V) V, the roots from
-     * the stable quadratic q = -(b + sign(b) sqrt(D)) / 2, t0 = c / q, t1 = q / a.
+     * the stable quadratic q = -(halfB + sign(halfB) sqrt(D)), t0 = c / q, t1 = q / a (for a t^2 + 2 halfB t + c = 0,
+     * D = halfB^2 - a c; {@link #stableRoots}).
      */
     PRECISION_IMPROVED {
         @Override
@@ -126,8 +127,8 @@ public enum SphereIntersector {
     }
 
     /**
-     * The stable quadratic for a t^2 + 2 halfB t + c = 0 with discriminant halfB^2 - a c: q = -(halfB +
-     * sign(halfB) sqrt(discriminant)) adds two numbers of one sign (no cancellation), then t0 = c / q and
+     * The stable quadratic for a t^2 + 2 halfB t + c = 0 with discriminant D = halfB^2 - a c:
+     * q = -(halfB + sign(halfB) sqrt(D)) adds two numbers of one sign (no cancellation), then t0 = c / q and
      * t1 = q / a (their product is c / a). Returns the nearer root in (tMin, tMax), else the farther, else infinity.
      */
     static double stableRoots(double a, double halfB, double c, double discriminant, double tMin, double tMax) {
