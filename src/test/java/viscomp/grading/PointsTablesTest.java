@@ -25,8 +25,8 @@ import viscomp.grading.junit.GradingListener;
 import viscomp.texture.Labs;
 
 /**
- * The README's points per lab and every lab sheet's "Points" table are generated from the {@link Graded}
- * annotations, and this test keeps them true: when a graded test is added or changed it fails, naming the
+ * The points per lab (the README's lab table, the student README's, any other doc with the markers) and every lab
+ * sheet's "Points" table are generated from the {@link Graded} annotations, and this test keeps them true: when a graded test is added or changed it fails, naming the
  * file and the command that rewrites the tables. Instructor-only (the skeleton leaves out hidden tests, so
  * its tables would not add up there).
  *
@@ -47,18 +47,49 @@ class PointsTablesTest {
     final List<Sheet> sheets = PointsTable.sheets(PROJECT);
 
     @Test
-    void theReadmesPointsPerLabAreTheGradedTestsPoints() throws IOException {
-        Path readme = PROJECT.resolve("README.md");
-        String text = Files.readString(readme, StandardCharsets.UTF_8);
-        Matcher m = README_BLOCK.matcher(text);
-        assertTrue(m.find(), "README.md has no <!-- graded-points --> ... <!-- end graded-points --> block for the points table");
-        String expected = PointsTable.readme(tests, sheets);
-        if (m.group(2).equals(expected)) return;
-        if (UPDATE) {
-            AtomicFiles.writeString(readme, text.substring(0, m.start(2)) + expected + text.substring(m.end(2)));
-            return;
+    void everyPointsPerLabTableIsTheGradedTestsPoints() throws IOException {
+        List<String> stale = new ArrayList<>();
+        List<String> withTable = new ArrayList<>();
+        for (String doc : documents()) {
+            Path file = PROJECT.resolve(doc);
+            String text = Files.readString(file, StandardCharsets.UTF_8);
+            Matcher m = README_BLOCK.matcher(text);
+            if (!m.find()) continue;
+            withTable.add(doc);
+            String expected = linksFrom(installedAt(doc), PointsTable.readme(tests, sheets));
+            if (m.group(2).equals(expected)) continue;
+            if (UPDATE) AtomicFiles.writeString(file, text.substring(0, m.start(2)) + expected + text.substring(m.end(2)));
+            else stale.add(doc + ", expected:\n" + expected);
         }
-        fail("README.md's points per lab are not those of the @Graded tests; " + FIX + ". Expected:\n" + expected);
+        for (String needed : List.of("README.md", STUDENT_README)) {
+            assertTrue(withTable.contains(needed),
+                    needed + " has no <!-- graded-points --> ... <!-- end graded-points --> block for the points table");
+        }
+        if (!stale.isEmpty()) fail("points per lab that are not those of the @Graded tests; " + FIX + ": " + String.join("\n", stale));
+    }
+
+    /** The student README becomes the skeleton's README.md, so its links are written from the project's root. */
+    static final String STUDENT_README = "docs/student/README.md";
+
+    /** Where a document's links start from: its own folder, or the root for the student README. */
+    static String installedAt(String doc) {
+        return doc.equals(STUDENT_README) ? "README.md" : doc;
+    }
+
+    /** The table's links ("labs/...", from the root) as seen from {@code doc}'s folder. */
+    static String linksFrom(String doc, String table) {
+        int depth = (int) doc.chars().filter(c -> c == '/').count();
+        return table.replace("](labs/", "](" + "../".repeat(depth) + "labs/");
+    }
+
+    /** README.md and every Markdown file under docs/, relative to the project. */
+    static List<String> documents() throws IOException {
+        List<String> docs = new ArrayList<>(List.of("README.md"));
+        try (java.util.stream.Stream<Path> files = Files.walk(PROJECT.resolve("docs"))) {
+            files.filter(f -> f.toString().endsWith(".md")).map(f -> PROJECT.relativize(f).toString().replace('\\', '/')).sorted()
+                    .forEach(docs::add);
+        }
+        return docs;
     }
 
     @Test
