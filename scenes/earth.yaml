@@ -1,14 +1,16 @@
 # A texture-mapped earth: the NASA Blue Marble map (textures/earth_day.jpg, equirectangular) wrapped on a
 # sphere by longitude and latitude, read through viscomp.sampling with the GL labs' wrap modes and a
-# trilinear MIP filter, lit by a distant sun. The sphere is tilted by the earth's 23.4 degrees.
+# trilinear MIP filter, lit by a distant sun. The sphere is tilted by the earth's 23.4 degrees. 16:9, framed
+# whole: the fov is horizontal (the slides'), so the sphere's 9.3 degrees of angular radius from 7.4 units
+# away fit in the 11.6 degrees that a 40-degree fov leaves above and below the centre at 16:9.
 camera:
-  eye: [0, 0.4, 4.2]
+  eye: [0, 0.5, 7.4]
   lookAt: [0, 0, 0]
   up: [0, 1, 0]
   fov: 40
 render:
   width: 640
-  height: 480
+  height: 360
   samplesPerPixel: 4
   antialiasing: jittered
   maxDepth: 1

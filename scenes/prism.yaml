@@ -2,11 +2,13 @@
 # a glass prism at a bright slit behind it. The glass's index follows Cauchy's equation n = A + B / lambda^2,
 # so each wavelength band bends by its own angle and the slit is seen spread into its colours. White light
 # is split into bands where it enters the dispersive glass; each band is traced with its own index.
+# Framed so that the slit is seen twice: directly (the white line across the bottom) and through the prism (the
+# band of colours); a grey wall, lit, shows the prism's outline and its shadow.
 camera:
   eye: [0, 0.3, 7]
-  lookAt: [0, -0.3, 0]
+  lookAt: [0, -1.2, 0]
   up: [0, 1, 0]
-  fov: 45
+  fov: 64
 render:
   width: 640
   height: 360
@@ -18,9 +20,9 @@ render:
 materials:
   flint: {transparent: [1, 1, 1], ior: {cauchy: [1.62, 0.02]}, specular: [0.4, 0.4, 0.4], shininess: 300}
   slit: {emission: [1, 1, 1]}
-  wall: {ambient: [0.04, 0.04, 0.05], diffuse: [0.2, 0.2, 0.22]}
+  wall: {ambient: [0.1, 0.1, 0.11], diffuse: [0.45, 0.45, 0.48]}
 lights:
-  - point: {position: [3, 6, 6], color: 0.6}
+  - point: {position: [3, 6, 6], color: 1}
 shapes:
   # A prism lying along x, apex up: its cross-section is the triangle (y, z) = (1, 0), (-0.8, 0.9), (-0.8, -0.9),
   # tilted so that the camera's rays meet it near the angle of minimum deviation (not totally reflected inside).
