@@ -13,26 +13,14 @@ import org.knowm.xchart.XYChart;
 
 import viscomp.gl.Frame;
 import viscomp.gl.GlThread;
-import viscomp.gl.GeneratedMesh;
 import viscomp.gl.RenderTarget;
 import viscomp.gl.Snapshots;
-import viscomp.raytrace.accel.Accelerator;
-import viscomp.raytrace.accel.Accelerators;
-import viscomp.raytrace.accel.RayCounters;
-import viscomp.raytrace.geometry.Hit;
-import viscomp.raytrace.geometry.Shape;
-import viscomp.raytrace.geometry.SurfacePoint;
-import viscomp.raytrace.geometry.TriangleIntersector;
-import viscomp.raytrace.geometry.TriangleMesh;
-import viscomp.raytrace.math.Ray;
-import viscomp.raytrace.math.Transform;
-import viscomp.raytrace.math.Vec3;
-import viscomp.raytrace.render.SecondaryRays;
-import viscomp.raytrace.scene.OriginOffset;
 import viscomp.sampling.Mask;
 import viscomp.sampling.Metrics;
 import viscomp.texture.ShadowMapLab;
 import viscomp.texture.ShadowMapScene;
+import viscomp.versus.ExactShadowRays;
+import viscomp.versus.ExactShadowRays.Truth;
 
 /**
  * {@code bench shadow-maps}: the GL shadow-map lab's shadow test against the ray tracer's exact hard shadow of
@@ -89,9 +77,6 @@ public final class ShadowMapsBenchmark implements Benchmark {
         }
         return configs;
     }
-
-    /** What the ray tracer sees in a pixel. */
-    enum Truth { NO_SURFACE, OUTSIDE_FRUSTUM, LIT, SHADOWED }
 
     @Override
     public BenchResult run(BenchContext context) {
@@ -201,84 +186,10 @@ public final class ShadowMapsBenchmark implements Benchmark {
 
     /** Per pixel (row from the top, column): what the ray tracer sees, through the same triangles the lab draws. */
     static Truth[][] exactShadows(ShadowMapScene scene, int width, int height) {
-        List<Shape> shapes = triangles(scene);
-        Accelerator accelerator = Accelerators.build(Accelerators.best(), shapes);
-        SecondaryRays secondary = new SecondaryRays(OriginOffset.ERROR_BOUND, SecondaryRays.EPSILON);
-        ShadowMapScene.PointLight light = scene.light();
-        Vec3 lightAt = light.position();
-        // The light's frustum: a square perspective view from the light towards its target, up +y.
-        Vec3 forward = light.target().minus(lightAt).normalized();
-        Vec3 right = forward.cross(Vec3.Y).normalized();
-        Vec3 up = right.cross(forward);
-        double tanHalf = Math.tan(Math.toRadians(light.fovYDegrees()) / 2);
-        Vec3 eye = scene.camera().eye();
+        ExactShadowRays.Picture picture = ExactShadowRays.trace(scene, width, height);
         Truth[][] truth = new Truth[height][width];
-        java.util.stream.IntStream.range(0, height).parallel().forEach(y -> {
-            RayCounters counters = new RayCounters();
-            Hit hit = new Hit(), scratch = new Hit();
-            SurfacePoint surface = new SurfacePoint();
-            for (int x = 0; x < width; x++) {
-                Ray ray = new Ray(eye, scene.cameraRay(x, y, width, height));
-                if (!accelerator.closestHit(ray, 0, hit.reset(Double.POSITIVE_INFINITY), counters)) {
-                    truth[y][x] = Truth.NO_SURFACE;
-                    continue;
-                }
-                shapes.get(hit.shape).surface(ray, hit, surface);
-                Vec3 p = surface.point, fromLight = p.minus(lightAt);
-                double depth = fromLight.dot(forward);
-                boolean inside = depth > 0 && Math.abs(fromLight.dot(right)) <= depth * tanHalf
-                        && Math.abs(fromLight.dot(up)) <= depth * tanHalf;
-                if (!inside) {
-                    truth[y][x] = Truth.OUTSIDE_FRUSTUM;
-                    continue;
-                }
-                Vec3 toLight = lightAt.minus(p);
-                double distance = toLight.length();
-                Ray shadow = secondary.spawn(p, SecondaryRays.pointError(ray, hit.t, surface), surface.normal, toLight.times(1 / distance));
-                boolean blocked = accelerator.anyHit(shadow, 0, secondary.shadowRayLength(distance), scratch, counters);
-                truth[y][x] = blocked ? Truth.SHADOWED : Truth.LIT;
-            }
-        });
+        for (int y = 0; y < height; y++) for (int x = 0; x < width; x++) truth[y][x] = picture.truth(x, y);
         return truth;
-    }
-
-    /**
-     * The floor, the boxes and the spheres as the lab draws them: its unit meshes, sized and placed (the sphere in bands, for the box
-     * tests).
-     */
-    static List<Shape> triangles(ShadowMapScene scene) {
-        List<Shape> shapes = new ArrayList<>();
-        ShadowMapScene.Floor floor = scene.floor();
-        shapes.add(placed(GeneratedMesh.grid(1, 1, 2, 2), 0, 1, floor.halfSize(), 1, floor.halfSize(), 0, floor.y(), 0));
-        for (ShadowMapScene.Box box : scene.boxes()) {
-            Vec3 lo = box.min(), size = box.max().minus(box.min());
-            shapes.add(placed(GeneratedMesh.box(0, 0, 0, 1, 1, 1), 0, 1, size.x(), size.y(), size.z(), lo.x(), lo.y(), lo.z()));
-        }
-        GeneratedMesh sphere = GeneratedMesh.sphere(ShadowMapLab.SPHERE_SLICES, ShadowMapLab.SPHERE_STACKS, 1, GeneratedMesh.UvLayout.WRAP);
-        int bands = 16;
-        for (ShadowMapScene.Ball ball : scene.spheres()) {
-            Vec3 c = ball.centre();
-            double r = ball.radius();
-            for (int band = 0; band < bands; band++) {
-                shapes.add(placed(sphere, (double) band / bands, (double) (band + 1) / bands, r, r, r, c.x(), c.y(), c.z()));
-            }
-        }
-        return shapes;
-    }
-
-    /** The triangles from share {@code from} to {@code to} of the mesh's list, scaled then translated. */
-    private static TriangleMesh placed(GeneratedMesh mesh, double from, double to, double sx, double sy, double sz, double tx, double ty,
-            double tz) {
-        float[] p = mesh.positions();
-        double[] positions = new double[p.length];
-        for (int i = 0; i < p.length / 3; i++) {
-            positions[3 * i] = p[3 * i] * sx + tx;
-            positions[3 * i + 1] = p[3 * i + 1] * sy + ty;
-            positions[3 * i + 2] = p[3 * i + 2] * sz + tz;
-        }
-        int n = mesh.triangleCount(), first = (int) Math.round(from * n), last = (int) Math.round(to * n);
-        int[] indices = java.util.Arrays.copyOfRange(mesh.indices(), 3 * first, 3 * last);
-        return new TriangleMesh(positions, indices, null, null, Transform.IDENTITY).withIntersector(TriangleIntersector.WATERTIGHT);
     }
 
     /**

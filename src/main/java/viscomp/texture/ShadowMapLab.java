@@ -107,6 +107,15 @@ public final class ShadowMapLab extends GlLab<ShadowMapLab.Mode> {
     private static final float[] BOX_COLOUR = {0.8f, 0.33f, 0.25f};
     private static final float[] SPHERE_COLOUR = {0.3f, 0.45f, 0.8f};
     private static final float[] SKY = {0.55f, 0.68f, 0.85f};
+
+    /** The floor's, the boxes' and the spheres' albedo (r, g, b), for a renderer that draws this lab's picture to check it. */
+    public static float[] albedo(ShadowMapScene.Kind kind) {
+        return (switch (kind) {
+            case FLOOR -> FLOOR_COLOUR;
+            case BOX -> BOX_COLOUR;
+            case SPHERE -> SPHERE_COLOUR;
+        }).clone();
+    }
     /** The spheres' tessellation (GeneratedMesh.sphere), public so that a renderer that checks this lab can draw the same triangles. */
     public static final int SPHERE_SLICES = 96;
     public static final int SPHERE_STACKS = 48;

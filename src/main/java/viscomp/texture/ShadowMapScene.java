@@ -24,6 +24,9 @@ public record ShadowMapScene(Floor floor, List<Box> boxes, List<Ball> spheres, P
     /** The square {@code -halfSize <= x, z <= halfSize} in the plane at height {@code y}, facing up. */
     public record Floor(double y, double halfSize) {}
 
+    /** The kinds of object the scene holds. */
+    public enum Kind { FLOOR, BOX, SPHERE }
+
     /** An axis-aligned box. */
     public record Box(Vec3 min, Vec3 max) {}
 
