@@ -17,6 +17,8 @@ import viscomp.gl.GlLab;
 import viscomp.gl.GlThread;
 import viscomp.gl.WindowRunner;
 import viscomp.texture.Labs;
+import viscomp.texture.ShadowMapLab;
+import viscomp.versus.VersusKey;
 
 @Command(name = "demo", description = "Open a lab in a window; Space/arrows/1-9 change the mode, P saves a screenshot, H prints the keys, Esc quits.")
 final class DemoCommand implements Callable<Integer> {
@@ -49,6 +51,7 @@ final class DemoCommand implements Callable<Integer> {
             return Main.FAILED;
         }
         var out = new java.io.PrintStream(System.out, true);
+        if (lab instanceof ShadowMapLab shadowMap) shadowMap.addKey(VersusKey.forDemo(shadowMap, wh[0], wh[1], screenshots, out));
         int[] shot = {0};
         new WindowRunner(lab, wh[0], wh[1], debug, screenshots, out, image -> {
             Path file = screenshots.resolve(lab.name() + "-" + lab.mode().id() + "-" + (++shot[0]) + ".png");

@@ -143,8 +143,19 @@ public final class ShadowMapLab extends GlLab<ShadowMapLab.Mode> {
                 "Shadow maps: depth from the light into a depth texture, then the shadow buffer test per pixel");
     }
 
+    /** Keys that a command above this package adds (demo's X, the picture against the ray tracer's), after the lab's own. */
+    private final List<LabKey> addedKeys = new java.util.ArrayList<>();
+
+    public void addKey(LabKey key) { addedKeys.add(key); }
+
     @Override
     public List<LabKey> keys() {
+        List<LabKey> keys = new java.util.ArrayList<>(ownKeys());
+        keys.addAll(addedKeys);
+        return keys;
+    }
+
+    private List<LabKey> ownKeys() {
         return List.of(
                 new LabKey('b', "bias up (x 2, from 0 to 0.005)",
                         () -> tell(() -> setBias(settings().bias() == 0 ? 0.005f : settings().bias() * 2))),

@@ -59,8 +59,12 @@ public final class ShadowMapVersusRayTraced {
 
     /** The comparison for the lab's scene and settings (the mode's, with what keys or code changed) at width x height a half. */
     public static Result render(GlThread gl, ShadowMapLab lab, int width, int height, Duration timeout) {
-        ShadowMapLab.Settings settings = lab.settings();
-        ShadowMapScene scene = lab.scene();
+        return render(gl, lab.scene(), lab.settings(), width, height, timeout);
+    }
+
+    /** The comparison for a scene and shadow-map settings. */
+    public static Result render(GlThread gl, ShadowMapScene scene, ShadowMapLab.Settings settings, int width, int height,
+            Duration timeout) {
         BufferedImage shaded = Snapshots.render(gl, configured(scene, settings), ShadowMapLab.Mode.SHADOWED, width, height, 1, timeout);
         BufferedImage mask = Snapshots.render(gl, configured(scene, settings), ShadowMapLab.Mode.SHADOW_MASK, width, height, 1, timeout);
         ExactShadowRays.Picture exact = ExactShadowRays.trace(scene, width, height);
