@@ -16,10 +16,12 @@ import javax.imageio.ImageIO;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.opentest4j.TestAbortedException;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 
+import viscomp.cli.Main;
 import viscomp.testing.Cli;
 
 /** {@code render SCENE ... --out F.png --stats S.json}: the command-line contract of DESIGN.md. */
@@ -136,6 +138,9 @@ class RenderCommandTest {
                         "--stats", dir.resolve(name + ".json").toString()));
         args.addAll(List.of(flags));
         Cli.Result r = run(args.toArray(new String[0]));
+        // In the student's skeleton the render stops at an unwritten step: this test then waits for it (skipped as not done yet).
+        int notDone = r.err().indexOf(Main.NOT_DONE_YET);
+        if (r.code() != 0 && notDone >= 0) throw new TestAbortedException(r.err().substring(notDone).strip());
         assertEquals(0, r.code(), args + ": " + r.err());
         return new ObjectMapper().readTree(dir.resolve(name + ".json").toFile());
     }
