@@ -34,7 +34,8 @@ class ThisProjectsSkeletonTest {
         try (Stream<Path> files = Files.walk(out)) {
             for (Path f : files.filter(Files::isRegularFile).toList()) {
                 String rel = out.relativize(f).toString();
-                byte[] original = Files.readAllBytes(self.resolve(rel));
+                // The skeleton's README.md is the student README (docs/student/README.md), not the project's front door.
+                byte[] original = Files.readAllBytes(self.resolve(rel.equals("README.md") ? "docs/student/README.md" : rel));
                 String text = new String(original, StandardCharsets.UTF_8);
                 boolean marked = SkeletonMaker.isMarked(rel) && !SolutionRegions.parse(rel, text).regions().isEmpty();
                 if (!marked) assertArrayEquals(original, Files.readAllBytes(f), rel + " is copied unchanged");
