@@ -32,7 +32,8 @@ public final class WrapModesLab extends GlLab<WrapModesLab.Mode> {
                 "GL_REPEAT in s and t: the texture tiles (s and s + 1 show the same texel)"), MIRRORED_REPEAT(WrapMode.MIRRORED_REPEAT,
                         WrapMode.MIRRORED_REPEAT,
                         "GL_MIRRORED_REPEAT in s and t: every other tile is mirrored"), CLAMP_TO_EDGE(WrapMode.CLAMP_TO_EDGE,
-                                WrapMode.CLAMP_TO_EDGE, "GL_CLAMP_TO_EDGE in s and t: the edge texels stretch outwards"), CLAMP_TO_BORDER(
+                                WrapMode.CLAMP_TO_EDGE,
+                                "GL_CLAMP_TO_EDGE in s and t: the edge texels stretch outwards (the edge stripes become streaks)"), CLAMP_TO_BORDER(
                                         WrapMode.CLAMP_TO_BORDER, WrapMode.CLAMP_TO_BORDER,
                                         "GL_CLAMP_TO_BORDER in s and t: orange border colour outside [0, 1]"), REPEAT_S_CLAMP_TO_EDGE_T(
                                                 WrapMode.REPEAT, WrapMode.CLAMP_TO_EDGE,
@@ -58,10 +59,12 @@ public final class WrapModesLab extends GlLab<WrapModesLab.Mode> {
     /** Counter: how often the wrap parameters were set (at init, then only when the mode changes). */
     public static final String WRAP_PARAMETER_SETS = "wrapParameterSets";
 
-    /** The border colour of GL_CLAMP_TO_BORDER (RGBA): orange, unlike any texel of the earth. */
+    /** The border colour of GL_CLAMP_TO_BORDER (RGBA): orange, unlike any texel of the card. */
     public static final float[] BORDER_COLOUR = {1.0f, 0.5f, 0.0f, 1.0f};
 
-    private File textureFile = TextureFiles.file("earth_day.jpg");
+    // A card made for the wrap modes (DemoTextures.wrapCard): stripes across its edge, which GL_CLAMP_TO_EDGE
+    // stretches into streaks, and an "F" with the s and t axes, which a mirrored copy shows backwards.
+    private File textureFile = TextureFiles.file(DemoTextures.WRAP_CARD);
     private int program;
     private int texture;
     private VertexArray quad;
