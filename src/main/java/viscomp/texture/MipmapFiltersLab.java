@@ -112,12 +112,12 @@ public final class MipmapFiltersLab extends GlLab<MipmapFiltersLab.Mode> {
     public static final float TILE = 4.0f;
     /** Texture repeats the demo's camera slides forward per second (0 in snapshots: time is 0 there). */
     private static final float SLIDE_SPEED = 0.25f;
-    /** The texture coordinates the close-up looks down at (where mortar lines of the brick image cross). */
-    private static final float CLOSE_UP_S = 0.5f, CLOSE_UP_T = 0.52f;
+    /** The texture coordinates the close-up looks down at (where mortar lines of the brick image meet). */
+    private static final float CLOSE_UP_S = 0.5f, CLOSE_UP_T = 0.5f;
     private static final float PLANE_HALF_WIDTH = 500;
     private static final float PLANE_LENGTH = 1000;
 
-    private File textureFile = TextureFiles.file("brick_gray.png");
+    private File textureFile = TextureFiles.file(DemoTextures.BRICKS_GREY);
     private int program;
     private int texture;
     private int falseColourTexture;
