@@ -7,10 +7,12 @@ import com.jogamp.opengl.GL3;
 
 import java.io.File;
 import java.nio.FloatBuffer;
+import java.util.List;
 
 import viscomp.gl.Counters;
 import viscomp.gl.Frame;
 import viscomp.gl.GlLab;
+import viscomp.gl.LabKey;
 import viscomp.gl.LabMode;
 import viscomp.gl.Shaders;
 
@@ -18,12 +20,17 @@ import viscomp.gl.Shaders;
  * The lecture's core-function path ("Using OpenGL Core functions to apply a texture"): Step 0 read the
  * image into a ByteBuffer, Step 1 glGenTextures / glBindTexture / glTexImage2D, Step 2 glTexParameteri,
  * Step 3 (glEnable(GL_TEXTURE_2D), which core profile no longer has), Step 4 draw.
+ *
+ * <p>The whole image is minified (2048 texels into a window), where GL_NEAREST and GL_LINEAR look alike; so
+ * a loupe in the corner draws the same quad again, magnified around one point (the Sinai, where sand meets
+ * the Red Sea), each texel a square of several pixels: there the mode's GL_TEXTURE_MAG_FILTER shows, as
+ * blocks or as a blend. The Z key steps its magnification, or hides it.
  */
 public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
 
     public enum Mode implements LabMode {
-        LINEAR("GL_LINEAR for minification and magnification: texels blended"), NEAREST(
-                "GL_NEAREST: each pixel takes the one texel its centre falls in");
+        LINEAR("GL_LINEAR for minification and magnification: texels blended (smooth in the loupe)"), NEAREST(
+                "GL_NEAREST: each pixel takes the one texel its centre falls in (square blocks in the loupe)");
 
         private final String description;
 
@@ -42,7 +49,16 @@ public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
         TOP_ROW_FIRST, BOTTOM_ROW_FIRST
     }
 
+    /** The loupe's magnifications, in pixels a texel, that the Z key steps through; 0 hides the loupe. */
+    public static final int[] LOUPE_MAGNIFICATIONS = {8, 16, 4, 0};
+    /** The point the loupe magnifies, as fractions of the image from its top-left corner (on the earth: the Sinai). */
+    static final float LOUPE_S = 0.595f, LOUPE_FROM_TOP = 0.346f;
+    /** The loupe's side as a fraction of the frame's shorter side. */
+    private static final float LOUPE_SIZE = 0.45f;
+    private static final float[] LOUPE_FRAME_COLOUR = {1, 1, 1};
+
     private File textureFile = TextureFiles.file("earth_day.jpg");
+    private int loupeIndex;
     private RowOrder rowOrder = RowOrder.TOP_ROW_FIRST;
     private final int[] texids = new int[1];
     private final int[] buffers = new int[1];
@@ -57,6 +73,28 @@ public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
         super("texture-object", Mode.class,
                 "OpenGL core functions: glGenTextures, glBindTexture, glTexImage2D, glTexParameteri");
         acceptTextureFile(file -> textureFile = TextureFiles.requireReadable(file));
+    }
+
+    @Override
+    public List<LabKey> keys() {
+        return List.of(new LabKey('z', "the loupe: each texel 8, 16 or 4 pixels wide, or no loupe",
+                () -> loupeIndex = (loupeIndex + 1) % LOUPE_MAGNIFICATIONS.length));
+    }
+
+    /** The loupe's magnification in pixels a texel (one of {@link #LOUPE_MAGNIFICATIONS}); 0 hides it (tests that compare texels do). */
+    public void setLoupeMagnification(int pixelsPerTexel) {
+        for (int i = 0; i < LOUPE_MAGNIFICATIONS.length; i++) {
+            if (LOUPE_MAGNIFICATIONS[i] == pixelsPerTexel) {
+                loupeIndex = i;
+                return;
+            }
+        }
+        throw new IllegalArgumentException("loupe magnification must be 8, 16, 4 or 0, not " + pixelsPerTexel);
+    }
+
+    /** Pixels a texel in the loupe; 0 when the loupe is hidden. */
+    public int loupeMagnification() {
+        return LOUPE_MAGNIFICATIONS[loupeIndex];
     }
 
     /** Chooses the row order Step 0 produces (ImageIO's top-first, or OpenGL's bottom-first). */
@@ -183,12 +221,66 @@ public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
         Matrix4f projection = va >= a
                 ? new Matrix4f().setToOrtho(-va, va, -1, 1, -1, 1)
                 : new Matrix4f().setToOrtho(-a, a, -a / va, a / va, -1, 1);
+        drawQuad(gl, projection);
+        if (loupeMagnification() > 0) drawLoupe(gl, loupeMagnification());
+    }
+
+    private void drawQuad(GL3 gl, Matrix4f projection) {
         float[] m = new float[16];
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "ModelView"), 1, false, new Matrix4f().get(m), 0);
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "Projection"), 1, false, projection.get(m), 0);
         gl.glBindVertexArray(vertexArrays[0]);
         gl.glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
         counters.increment(Counters.DRAW_CALLS);
+    }
+
+    /**
+     * The loupe: the same quad and texture drawn again into a square in the bottom-right corner, through a
+     * projection that shows only a few texels around the loupe's point, each {@code pixelsPerTexel} pixels wide.
+     * A white frame round it, and a small white square on the image where it looks.
+     */
+    private void drawLoupe(GL3 gl, int pixelsPerTexel) {
+        int[] viewport = new int[4];
+        gl.glGetIntegerv(GL_VIEWPORT, viewport, 0);
+        int vx = viewport[0], vy = viewport[1], vw = viewport[2], vh = viewport[3];
+        int side = Math.max(8, Math.round(LOUPE_SIZE * Math.min(vw, vh))), border = Math.max(1, side / 60);
+        int x = vx + vw - side - 2 * border, y = vy + 2 * border;
+
+        // Where the loupe looks, in the quad's units (x from -a to a, y from -1 to 1, the image's top at +1).
+        float a = texWidth / (float) texHeight;
+        float cx = -a + 2 * a * LOUPE_S, cy = 1 - 2 * LOUPE_FROM_TOP;
+        float half = side / (float) pixelsPerTexel / texHeight; // half the loupe's side, in quad units (a texel is 2 / texHeight)
+        markWhereTheLoupeLooks(gl, viewport, a, cx, cy, half);
+
+        gl.glEnable(GL_SCISSOR_TEST);
+        gl.glScissor(x - border, y - border, side + 2 * border, side + 2 * border);
+        gl.glClearColor(LOUPE_FRAME_COLOUR[0], LOUPE_FRAME_COLOUR[1], LOUPE_FRAME_COLOUR[2], 1);
+        gl.glClear(GL_COLOR_BUFFER_BIT);
+        gl.glScissor(x, y, side, side);
+        gl.glViewport(x, y, side, side);
+        drawQuad(gl, new Matrix4f().setToOrtho(cx - half, cx + half, cy - half, cy + half, -1, 1));
+        gl.glDisable(GL_SCISSOR_TEST);
+        gl.glViewport(vx, vy, vw, vh);
+    }
+
+    /** A white square outline on the whole image round what the loupe shows ({@code half}: the loupe's half side in quad units). */
+    private void markWhereTheLoupeLooks(GL3 gl, int[] viewport, float a, float cx, float cy, float half) {
+        // The letterbox's scale: pixels per quad unit (the same as the projection of render).
+        float va = viewport[2] / (float) viewport[3];
+        float pixelsPerUnit = va >= a ? viewport[3] / 2f : viewport[2] / (2 * a);
+        half = Math.max(half, 4 / pixelsPerUnit); // at least 8 pixels across, to be seen
+        int px = Math.round(viewport[0] + viewport[2] / 2f + (cx - half) * pixelsPerUnit);
+        int py = Math.round(viewport[1] + viewport[3] / 2f + (cy - half) * pixelsPerUnit);
+        int size = Math.round(2 * half * pixelsPerUnit), line = Math.max(1, size / 12);
+        gl.glEnable(GL_SCISSOR_TEST);
+        gl.glClearColor(LOUPE_FRAME_COLOUR[0], LOUPE_FRAME_COLOUR[1], LOUPE_FRAME_COLOUR[2], 1);
+        int[][] edges = {{px - line, py - line, size + 2 * line, line}, {px - line, py + size, size + 2 * line, line},
+                {px - line, py, line, size}, {px + size, py, line, size}};
+        for (int[] e : edges) {
+            gl.glScissor(e[0], e[1], e[2], e[3]);
+            gl.glClear(GL_COLOR_BUFFER_BIT);
+        }
+        gl.glDisable(GL_SCISSOR_TEST);
     }
 
     @Override

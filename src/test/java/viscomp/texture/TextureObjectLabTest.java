@@ -2,6 +2,7 @@ package viscomp.texture;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 import static viscomp.testing.Images.assertSimilar;
 
 import java.awt.image.BufferedImage;
@@ -27,6 +28,7 @@ class TextureObjectLabTest {
         TextureObjectLab lab = new TextureObjectLab();
         lab.setTextureFile(file);
         lab.setRowOrder(order);
+        lab.setLoupeMagnification(0); // the whole picture texel for texel, no loupe over it
         return Snapshots.render(gl, lab, mode, w, h);
     }
 
@@ -85,5 +87,36 @@ class TextureObjectLabTest {
             assertEquals(expected, seen, 2, "LINEAR at pixel (" + p[0] + ", " + p[1] + ") next to the border: expected the edge texel's "
                     + expected + " (clamped to the edge), saw " + seen + " (blended with the opposite edge?)");
         }
+    }
+
+    @Test
+    void theLoupeShowsEachTexelAsABlockWithNearestAndBlendedWithLinear(GlThread gl) {
+        // Single black and white texels: the whole picture minifies them (512 into 256 pixels), the loupe magnifies them 8 times.
+        File png = Images.write(TextureGenerator.checkerboard(512, 512, 512, 0xffffff, 0x000000), dir.resolve("fine.png"), "png");
+        BufferedImage[] pictures = new BufferedImage[2];
+        for (TextureObjectLab.Mode mode : TextureObjectLab.Mode.values()) {
+            TextureObjectLab lab = new TextureObjectLab();
+            lab.setTextureFile(png);
+            assertEquals(8, lab.loupeMagnification(), "the loupe's magnification before any Z");
+            pictures[mode.ordinal()] = Snapshots.render(gl, lab, mode, 256, 256);
+        }
+        BufferedImage linear = pictures[TextureObjectLab.Mode.LINEAR.ordinal()],
+                nearest = pictures[TextureObjectLab.Mode.NEAREST.ordinal()];
+        // The loupe is the bottom-right square of 0.45 x 256 = 115 pixels: look well inside it.
+        int greyNearest = 0, greyLinear = 0, runs = 0, samples = 0;
+        for (int y = 150; y < 245; y++) {
+            for (int x = 150; x < 245; x++) {
+                int n = nearest.getRGB(x, y) & 0xff, l = linear.getRGB(x, y) & 0xff;
+                if (n > 8 && n < 247) greyNearest++;
+                if (l > 24 && l < 231) greyLinear++;
+                if (x > 150 && (nearest.getRGB(x, y) != nearest.getRGB(x - 1, y))) runs++;
+                samples++;
+            }
+        }
+        assertEquals(0, greyNearest, "GL_NEAREST in the loupe: every pixel a whole black or white texel; grey pixels seen");
+        assertTrue(greyLinear > samples / 3, "GL_LINEAR in the loupe: expected many pixels blended between texels, saw " + greyLinear
+                + " of " + samples);
+        // Blocks 8 pixels wide: along a row the colour changes about every 8 pixels (95 columns, 95 rows).
+        assertEquals(95 * 95 / 8.0, runs, 95 * 3, "colour changes along the loupe's rows under GL_NEAREST");
     }
 }
