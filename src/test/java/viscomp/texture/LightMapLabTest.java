@@ -27,7 +27,8 @@ import viscomp.texture.LightMapLab.PointLight;
 /**
  * The light map's values, the product of the two maps, and the cache. The texture map is a 64 x 64 UV
  * grid repeated twice across the wall, so the surface cache is 128 x 64 and a 128 x 64 snapshot shows
- * one cache texel a pixel.
+ * one cache texel a pixel. The post and the shelf in front of the wall are taken away (they cover the
+ * wall's pixels in every mode), except where a test looks at their shadows.
  */
 @ExtendWith(GlExtension.class)
 class LightMapLabTest {
@@ -47,6 +48,7 @@ class LightMapLabTest {
     private LightMapLab lab() {
         LightMapLab lab = new LightMapLab();
         lab.setTextureFile(grid);
+        lab.setOccluders(List.of());
         return lab;
     }
 
@@ -68,6 +70,51 @@ class LightMapLabTest {
         assertArrayEquals(new float[] {0.1f * factor, 0.05f * factor, 0.02f * factor}, new float[] {map[0], map[1], map[2]}, 1e-5f,
                 "the luxel one wall-height to the side: E = I cos(theta) / r^2");
         assertEquals(map[0], map[6], 1e-6f, "the luxels left and right of the light are lit alike");
+    }
+
+    @Test
+    void aLuxelWhoseShadowRayMeetsAnOccluderGetsOnlyTheAmbientFromThatLight() {
+        // The light half a wall-height in front of the middle of three luxels; a square a quarter in front hides it from that luxel.
+        PointLight light = new PointLight(0.5f, 0.5f, 0.5f, 0.1f, 0.05f, 0.02f);
+        float[] ambient = {0.1f, 0.1f, 0.1f};
+        LightMapLab.Occluder square = new LightMapLab.Occluder(0.4f, 0.4f, 0.6f, 0.6f, 0.25f);
+        float[] open = LightMapLab.computeLightMap(3, 1, 3, ambient, List.of(light));
+        float[] shaded = LightMapLab.computeLightMap(3, 1, 3, ambient, List.of(light), List.of(square));
+        assertArrayEquals(ambient, new float[] {shaded[3], shaded[4], shaded[5]}, 1e-6f, "the middle luxel, behind the square");
+        // The left luxel's ray crosses the square's plane at x = 1.0, left of the square (x 1.2 to 1.8): lit as without it.
+        assertArrayEquals(new float[] {open[0], open[1], open[2]}, new float[] {shaded[0], shaded[1], shaded[2]}, 0f,
+                "the left luxel, whose shadow ray passes beside the square");
+        // An occluder behind the light (further from the wall) casts nothing.
+        float[] behind = LightMapLab.computeLightMap(3, 1, 3, ambient, List.of(light),
+                List.of(new LightMapLab.Occluder(0.4f, 0.4f, 0.6f, 0.6f, 0.7f)));
+        assertArrayEquals(open, behind, 0f, "an occluder further from the wall than the light");
+    }
+
+    @Test
+    void thePostsShadowsAreBakedIntoTheLightMapAndThePostIsDrawn(GlThread gl) {
+        LightMapLab withPost = new LightMapLab();
+        withPost.setTextureFile(grid);
+        withPost.setOccluders(List.of(LightMapLab.POST));
+        BufferedImage shaded = Snapshots.render(gl, withPost, Mode.LIGHT_MAP_ONLY, WIDTH, HEIGHT, 2, java.time.Duration.ofSeconds(30));
+        BufferedImage open = snapshot(gl, Mode.LIGHT_MAP_ONLY);
+        int y = HEIGHT / 2;
+        // Where the torch's shadow ray from a luxel meets the post, the light map holds less of the torch's red.
+        int darker = 0, postPixels = 0, changedFarAway = 0;
+        for (int x = 0; x < WIDTH; x++) {
+            float u = (x + 0.5f) / WIDTH;
+            boolean onPost = u > LightMapLab.POST.u0() && u < LightMapLab.POST.u1();
+            if (onPost) {
+                postPixels++;
+                continue;
+            }
+            boolean inTorchShadow = LightMapLab.shadowed(u * 2, (y + 0.5f) / HEIGHT, 2, LightMapLab.TORCH, List.of(LightMapLab.POST));
+            if (inTorchShadow && Images.r(shaded.getRGB(x, HEIGHT - 1 - y)) < Images.r(open.getRGB(x, HEIGHT - 1 - y)) - 20) darker++;
+            if (u < 0.05f && shaded.getRGB(x, y) != open.getRGB(x, y)) changedFarAway++;
+        }
+        assertTrue(darker >= 4, "pixels of the middle row in the torch's shadow of the post that are darker in red by 20/255: " + darker);
+        assertEquals(0, changedFarAway, "pixels at the left end of the wall, far from the post's shadows, that changed");
+        assertTrue(postPixels > 0 && Images.channelDistance(shaded.getRGB(WIDTH * 39 / 100, y), open.getRGB(WIDTH * 39 / 100, y)) > 40,
+                "the post is drawn in front of the wall: " + Images.hex(shaded.getRGB(WIDTH * 39 / 100, y)));
     }
 
     @Test
