@@ -19,12 +19,14 @@ import viscomp.gl.GeneratedMesh;
  * The lecture's "Bump Mapping": "texture can be used to alter surface normals of an object; it does not
  * change shape, but illumination computation; changes in texture (partial derivatives) tell how to change
  * the height of the normals". The slides' three pictures are modes (the sphere with a texture, the bump
- * map, the bumpy sphere); a normal-map mode reads the gravel normal map through the per-vertex tangent
- * frame; a last mode puts the plain and the bumpy sphere side by side to show the silhouette does not change.
+ * map, the bumpy sphere); a normal-map mode reads a normal map of round studs through the per-vertex
+ * tangent frame; a last mode puts the plain and the bumpy sphere side by side to show the silhouette does
+ * not change.
  *
  * <p>The sphere's texture is mirrored about the meridian facing the viewer ({@link GeneratedMesh.UvLayout#MIRRORED}),
  * so the right half has tangent handedness w = -1: ignoring w (a parameter here, and a mode) lights the
- * stones on that half from the wrong side.
+ * studs on that half from below, so they look pressed in. The normal-map modes show the studs on plain clay,
+ * so that the lighting is all there is to see (the gravel hid it).
  */
 public final class BumpMappingLab extends GlLab<BumpMappingLab.Mode> {
 
@@ -32,8 +34,8 @@ public final class BumpMappingLab extends GlLab<BumpMappingLab.Mode> {
         TEXTURED("Sphere w/Texture: the gravel colour map, Phong per pixel with the sphere's own normals"), BUMP_MAP(
                 "Bump Map: the height map itself on the sphere, white = high (unlit)"), BUMPY_SPHERE(
                         "Bumpy Sphere: the normal perturbed per pixel from the height map's partial derivatives"), NORMAL_MAP(
-                                "the gravel normal map through the per-vertex tangent frame T, B = w * cross(N, T), N"), IGNORED_HANDEDNESS(
-                                        "pitfall: the normal map with the tangent's w ignored; the mirrored right half is lit from below"), SILHOUETTE(
+                                "a normal map of round studs through the per-vertex tangent frame T, B = w * cross(N, T), N: both halves raised"), IGNORED_HANDEDNESS(
+                                        "pitfall: the same with the tangent's w ignored: on the mirrored right half the studs are lit from below and look dented"), SILHOUETTE(
                                                 "plain sphere (left) beside the bumpy sphere (right): the shape, and so the outline, does not change");
 
         private final String description;
@@ -67,13 +69,15 @@ public final class BumpMappingLab extends GlLab<BumpMappingLab.Mode> {
     static final float[] BACKGROUND = {0.1f, 0.1f, 0.12f};
     static final float[] SILHOUETTE_BACKGROUND = {0.85f, 0.86f, 0.9f};
     static final float[] DEFAULT_LIGHT = normalize(-0.55f, 0.55f, 0.63f);
-    private static final float[] UNUSED_BASE_COLOUR = {0.8f, 0.8f, 0.8f};
+    /** The studs' plain clay in the normal-map modes (unless a colour map was given: then it is used everywhere). */
+    static final float[] STUDS_BASE_COLOUR = {0.80f, 0.76f, 0.70f};
     /** Demo only: degrees a second the sphere turns about its axis (snapshots are at time 0). */
     private static final double TURN_DEGREES_PER_SECOND = 12;
 
     private File colourFile = TextureFiles.file("gravel_color.jpg");
     private File heightFile = TextureFiles.file("gravel_height.png");
-    private File normalFile = TextureFiles.file("gravel_normal.png");
+    private File normalFile = TextureFiles.file(DemoTextures.STUDS_NORMAL);
+    private boolean colourMapInEveryMode; // a colour map given with setColourMapFile shows in the normal-map modes too
     private float bumpScale = 12;
     private float[] lightDirection = DEFAULT_LIGHT.clone();
     private Handedness handednessOverride; // set by a key or by code; null = the mode's own
@@ -109,7 +113,11 @@ public final class BumpMappingLab extends GlLab<BumpMappingLab.Mode> {
 
     // ---- parameters a student (or a test) turns ---------------------------------------------------------
 
-    public void setColourMapFile(File file) { colourFile = TextureFiles.requireReadable(file); }
+    /** The colour map of every mode (by default the gravel's, and plain clay under the studs of the normal-map modes). */
+    public void setColourMapFile(File file) {
+        colourFile = TextureFiles.requireReadable(file);
+        colourMapInEveryMode = true;
+    }
 
     public void setNormalMapFile(File file) { normalFile = TextureFiles.requireReadable(file); }
 
@@ -206,9 +214,10 @@ public final class BumpMappingLab extends GlLab<BumpMappingLab.Mode> {
         gl.glDisable(GL_DEPTH_TEST);
     }
 
-    /** Every mode of this lab shows the colour map (the base colour is for the displacement lab's clay sphere). */
+    /** The gravel modes show the colour map; the normal-map modes plain clay under the studs, unless a colour map was given. */
     private BumpProgram.Look look(BumpProgram.Shading shading, boolean useW) {
-        return new BumpProgram.Look(shading, bumpScale, useW, lightDirection, true, UNUSED_BASE_COLOUR, maskOnly);
+        boolean colourMap = shading != BumpProgram.Shading.NORMAL_MAP || colourMapInEveryMode;
+        return new BumpProgram.Look(shading, bumpScale, useW, lightDirection, colourMap, STUDS_BASE_COLOUR, maskOnly);
     }
 
     private void bindMaps(GL3 gl) {
