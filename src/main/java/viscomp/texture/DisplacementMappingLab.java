@@ -32,8 +32,8 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
         DISPLACED("the height map moves each vertex of a " + FINE_SLICES + " x " + FINE_STACKS
                 + " sphere along its normal (vertex shader)"), SIDE_BY_SIDE(
                         "bump mapping (left) beside displacement mapping (right), same heights: only the displaced outline is bumpy"), COARSE(
-                                "the same on a " + COARSE_SLICES + " x " + COARSE_STACKS
-                                        + " sphere, triangles drawn: one height per vertex loses the detail"), DISPLACED_GRID(
+                                "the same heights on a " + COARSE_SLICES + " x " + COARSE_STACKS
+                                        + " sphere: one flat triangle between vertices, the stones become facets"), DISPLACED_GRID(
                                                 "a " + GRID_CELLS + " x " + GRID_CELLS
                                                         + " grid displaced into relief: the height map as terrain");
 
@@ -51,8 +51,8 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
 
     static final int FINE_SLICES = 256;
     static final int FINE_STACKS = 128;
-    static final int COARSE_SLICES = 32;
-    static final int COARSE_STACKS = 16;
+    static final int COARSE_SLICES = 48;
+    static final int COARSE_STACKS = 24;
     static final int GRID_CELLS = 256;
     static final float GRID_SIZE = 2.4f;
     /** The default distance between black and white on the unit sphere (model units). */
@@ -65,6 +65,8 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
     private float heightScale = DEFAULT_HEIGHT_SCALE;
     private float[] lightDirection = BumpMappingLab.DEFAULT_LIGHT.clone();
     private boolean maskOnly;
+    private boolean coarseAveraged; // coarse reads the MIP level of its own vertex spacing (A), not the fine sphere's
+    private boolean coarseEdges; // coarse draws its triangles' edges (W)
 
     private int program;
     private BumpProgram bumpProgram;
@@ -89,7 +91,14 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
                     float c = (float) Math.cos(Math.PI / 4), s = (float) Math.sin(Math.PI / 4);
                     float[] l = lightDirection;
                     lightDirection = BumpMappingLab.normalize(c * l[0] - s * l[1], s * l[0] + c * l[1], l[2]);
-                }));
+                }),
+                new LabKey('a', "coarse: heights averaged to its own vertex spacing / the fine sphere's heights", () -> {
+                    setCoarseAveraged(!coarseAveraged);
+                    System.out.println(name() + ": coarse reads MIP level " + coarseLod() + (coarseAveraged
+                            ? " (averaged to its own vertex spacing: the stones flatten out)"
+                            : " (the fine sphere's heights)"));
+                }),
+                new LabKey('w', "coarse: the triangles' edges on/off", () -> coarseEdges = !coarseEdges));
     }
 
     private void tell(float scale) {
@@ -107,6 +116,13 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
     public float heightScale() {
         return heightScale;
     }
+
+    /**
+     * Whether the coarse sphere reads the MIP level of its own vertex spacing (heights averaged over the
+     * texels between its vertices: the stones flatten out and it looks undisplaced) instead of the fine
+     * sphere's level (by default: the same heights at fewer vertices, so the surface facets).
+     */
+    public void setCoarseAveraged(boolean averaged) { coarseAveraged = averaged; }
 
     /** Draws every pixel a surface covers white on black: its silhouette (for tests of the outline). */
     public void setMaskOnly(boolean on) {
@@ -181,13 +197,13 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
             }
             case COARSE -> {
                 Matrix4f projection = BumpMappingLab.sphereProjection(frame.aspect());
-                float lod = sphereLod(COARSE_SLICES);
+                float lod = coarseLod();
                 // Pull the filled triangles back a little so their edges, drawn after at the same depth, stay in front.
                 gl.glEnable(GL_POLYGON_OFFSET_FILL);
                 gl.glPolygonOffset(1, 1);
                 drawDisplaced(gl, coarseSphere, sphereView, projection, lod);
                 gl.glDisable(GL_POLYGON_OFFSET_FILL);
-                if (!maskOnly) {
+                if (coarseEdges && !maskOnly) {
                     gl.glPolygonMode(GL_FRONT_AND_BACK, GL3.GL_LINE);
                     gl.glUseProgram(program);
                     gl.glUniform1i(gl.glGetUniformLocation(program, "lines"), 1);
@@ -209,7 +225,12 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
         gl.glDisable(GL_DEPTH_TEST);
     }
 
-    /** The MIP level whose texels are as far apart as the sphere's vertices: the mirrored image spans slices / 2 columns. */
+    private float coarseLod() {
+        return sphereLod(coarseAveraged ? COARSE_SLICES : FINE_SLICES);
+    }
+
+    /** The MIP level whose texels
+    are as far apart as the sphere's vertices: the mirrored image spans slices / 2 columns. */
     private float sphereLod(int slices) {
         return (float) Math.max(0, log2(heightMap.width() / (slices / 2.0)));
     }

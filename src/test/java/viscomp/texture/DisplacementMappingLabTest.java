@@ -138,7 +138,35 @@ class DisplacementMappingLabTest {
     }
 
     @Test
+    void theCoarseSphereFacetsWithTheFineSpheresHeightsAndLooksUndisplacedWithItsOwnAveragedLevel(GlThread gl) {
+        // Against the same 48 x 24 sphere under a mid-grey map (no displacement): how many pixels the heights change.
+        DisplacementMappingLab flat = new DisplacementMappingLab();
+        flat.setTextureFile(Masks.grey(dir, "flat.png", 64, 64, 128));
+        BufferedImage undisplaced = Snapshots.render(gl, flat, DisplacementMappingLab.Mode.COARSE, SIZE, SIZE);
+        BufferedImage faceted = Snapshots.render(gl, new DisplacementMappingLab(), DisplacementMappingLab.Mode.COARSE, SIZE, SIZE);
+        DisplacementMappingLab averagedLab = new DisplacementMappingLab();
+        averagedLab.setCoarseAveraged(true);
+        BufferedImage averaged = Snapshots.render(gl, averagedLab, DisplacementMappingLab.Mode.COARSE, SIZE, SIZE);
+        int facetedChanged = changed(undisplaced, faceted, 8), averagedChanged = changed(undisplaced, averaged, 8);
+        int sphere = (int) (Math.PI * screenRadius(1) * screenRadius(1));
+        // Measured on llvmpipe: 11989 and 2050 of about 23650 pixels.
+        if (facetedChanged < sphere / 3) Images.writeFailure("displacement-coarse", undisplaced, faceted, null);
+        assertTrue(facetedChanged > sphere / 3, "the fine sphere's heights on the coarse sphere change " + facetedChanged
+                + " of its about " + sphere + " pixels by more than 8/255: it should facet visibly");
+        assertTrue(averagedChanged * 4 < facetedChanged, "heights averaged to the coarse spacing change " + averagedChanged
+                + " pixels, the fine heights " + facetedChanged + ": averaging should flatten the stones out");
+    }
+
+    private static int changed(BufferedImage a, BufferedImage b, int threshold) {
+        int n = 0;
+        for (int y = 0; y < a.getHeight(); y++)
+            for (int x = 0; x < a.getWidth(); x++) if (Images.channelDistance(a.getRGB(x, y), b.getRGB(x, y)) > threshold) n++;
+        return n;
+    }
+
+    @Test
     void theBumpScaleBesideTheDisplacementMatchesItsSlopes() {
+
         // A height step of heightScale over one texel's arc (pi / width of the unit sphere) is a slope of
         // heightScale * width / pi texel widths.
         assertEquals(0.16 * 512 / Math.PI, DisplacementMappingLab.matchingBumpScale(0.16f, 512), 1e-3);
