@@ -11,14 +11,17 @@ import java.util.Set;
 
 import javax.imageio.ImageIO;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 import viscomp.testing.Images;
 
 /**
  * The generated textures are what the labs need (seamless, a detailed edge, normals of the right handedness),
- * and the files checked in under textures/ are what {@link DemoTextures} makes.
+ * and the files checked in under textures/ are what {@link DemoTextures} makes. The kit's content, not a
+ * lab's step: instructor-only.
  */
+@Tag("instructor")
 class DemoTexturesTest {
 
     private static BufferedImage read(String name) throws IOException {
