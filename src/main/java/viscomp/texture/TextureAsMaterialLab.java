@@ -16,14 +16,18 @@ import viscomp.gl.GlLab;
 import viscomp.gl.LabKey;
 import viscomp.gl.LabMode;
 import viscomp.gl.Shaders;
-import viscomp.gl.VertexArray;
+import viscomp.gl.GeneratedMesh;
+import viscomp.gl.Mesh;
 
 /**
  * The slide "Generalising Texture Mapping": so far the texture is a label (a colour for each pixel); it
  * can instead adjust the material properties used in the illumination, for all light terms or only some
- * of them. A square panel tilted back under a point light, lit per pixel with Phong's model; the modes
- * show the material alone, the texture as label, and the texture as the diffuse, the ambient and diffuse,
- * or every reflection coefficient.
+ * of them. A globe (the earth's day texture on a sphere) under a point light, lit per pixel with Phong's
+ * model; the modes show the material alone, the texture as label, and the texture as the diffuse, the
+ * ambient and diffuse, or every reflection coefficient. A curved object, because the terms differ where
+ * the light falls differently: the night side shows only the ambient term (grey material or the dim
+ * earth), the lit side the diffuse, the highlight the specular (a flat panel, lit almost evenly, showed
+ * the first two modes 2% apart).
  */
 public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode> {
 
@@ -65,13 +69,13 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
     static final float[] MATERIAL_SPECULAR = {0.5f, 0.5f, 0.5f};
     static final float SHININESS = 24;
 
-    /** Where the point light is at time 0 (world space; the panel's centre is the origin). */
-    private static final float LIGHT_RADIUS = 0.8f, LIGHT_HEIGHT = 0.6f;
+    /** Where the point light circles the globe (world space; the globe's centre is the origin, its radius 1). */
+    private static final float LIGHT_RADIUS = 3f, LIGHT_HEIGHT = 1.6f;
 
-    private File textureFile = TextureFiles.file("ground_color.jpg");
+    private File textureFile = TextureFiles.file("earth_day.jpg");
     private int program;
     private int texture;
-    private VertexArray panel;
+    private Mesh globe;
     private boolean lightMoving = true;
 
     public TextureAsMaterialLab() {
@@ -82,7 +86,7 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
 
     @Override
     public List<LabKey> keys() {
-        return List.of(new LabKey('l', "stop or start the light circling the panel", () -> lightMoving = !lightMoving));
+        return List.of(new LabKey('l', "stop or start the light circling the globe", () -> lightMoving = !lightMoving));
     }
 
     @Override
@@ -96,22 +100,15 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
         counters.increment(Counters.TEXTURE_UPLOADS);
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-        gl.glGenerateMipmap(GL_TEXTURE_2D); // Lab 4: the panel shows the image smaller than its size
+        gl.glGenerateMipmap(GL_TEXTURE_2D); // Lab 4: the globe shows the image smaller than its size
         counters.increment(Counters.MIP_GENERATIONS);
         gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     }
 
     @Override
     protected void initBuffers(GL3 gl) {
-        // A square in the xy-plane facing +z (towards the camera before the tilt), the texture once across it.
-        float[] position = {-1, -1, 0, 1, 1, -1, 0, 1, 1, 1, 0, 1, -1, 1, 0, 1};
-        float[] normal = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
-        float[] texCoord = {0, 0, 1, 0, 1, 1, 0, 1};
-        panel = VertexArray.of(4)
-                .attribute("vPosition", 4, position)
-                .attribute("vNormal", 3, normal)
-                .attribute("vTexCoord", 2, texCoord)
-                .build(gl, program);
+        // A unit sphere, the texture once around it (its seam at the back), fine enough that its outline is round.
+        globe = Mesh.upload(gl, GeneratedMesh.sphere(96, 48, 1, GeneratedMesh.UvLayout.WRAP), counters);
     }
 
     @Override
@@ -136,8 +133,8 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
         gl.glBindTexture(GL_TEXTURE_2D, texture);
 
         Matrix4f tmp = new Matrix4f();
-        Matrix4f view = new Matrix4f().setToLookAt(new Vec3f(0, 0, 3.4f), new Vec3f(0, -0.1f, 0), new Vec3f(0, 1, 0), tmp);
-        Matrix4f model = new Matrix4f().setToRotationAxis((float) Math.toRadians(-55), 1, 0, 0); // top tilted away
+        Matrix4f view = new Matrix4f().setToLookAt(new Vec3f(0, 0, 3.4f), new Vec3f(0, 0, 0), new Vec3f(0, 1, 0), tmp);
+        Matrix4f model = new Matrix4f().setToRotationAxis((float) Math.toRadians(20), 1, 0, 0); // the north a little towards us
         Matrix4f modelView = new Matrix4f(view).mul(model);
         float angle = (float) Math.toRadians(40 + (lightMoving ? 45 * frame.timeSeconds() : 0));
         Vec4f light = view.mulVec4f(new Vec4f(LIGHT_RADIUS * (float) Math.cos(angle), LIGHT_HEIGHT,
@@ -154,16 +151,22 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
         gl.glUniform1i(gl.glGetUniformLocation(program, "textureInAmbient"), mode.ambient ? 1 : 0);
         gl.glUniform1i(gl.glGetUniformLocation(program, "textureInDiffuse"), mode.diffuse ? 1 : 0);
         gl.glUniform1i(gl.glGetUniformLocation(program, "textureInSpecular"), mode.specular ? 1 : 0);
-        panel.draw(gl, GL_TRIANGLE_FAN);
+        gl.glEnable(GL_DEPTH_TEST);
+        gl.glEnable(GL_CULL_FACE);
+        globe.draw(gl);
         counters.increment(Counters.DRAW_CALLS);
+        gl.glDisable(GL_CULL_FACE);
+        gl.glDisable(GL_DEPTH_TEST);
+
     }
 
     @Override
     protected void release(GL3 gl) {
         TextureObjects.delete(gl, texture);
         texture = 0;
-        if (panel != null) panel.delete(gl);
-        panel = null;
+        if (globe != null) globe.dispose(gl);
+        globe = null;
+
         gl.glDeleteProgram(program);
     }
 }

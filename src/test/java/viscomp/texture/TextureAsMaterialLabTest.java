@@ -28,7 +28,7 @@ import viscomp.texture.TextureAsMaterialLab.Mode;
 /**
  * The texture as label and as material, taken apart with textures of one colour. Phong's sum
  * {@code I = ka Ia + kd Id (N.L) + ks Is (R.V)^n} is linear in each coefficient, so when the texture colour
- * c is some of the coefficients, every pixel of the panel satisfies P(c) = P(black) + c (P(white) - P(black))
+ * c is some of the coefficients, every pixel of the globe satisfies P(c) = P(black) + c (P(white) - P(black))
  * per channel, and P(black) is what the texture does not touch: the material's ambient and highlight when
  * the texture is only kd, the highlight alone when it is ka and kd, nothing when it is every coefficient.
  */
@@ -59,7 +59,7 @@ class TextureAsMaterialLabTest {
 
     static final int BACKGROUND = 0x1a1a1f; // the clear colour
 
-    /** The panel's pixels: where the untextured material is lit (at least ka Ia, far from the background). */
+    /** The globe's pixels: where the untextured material is lit (at least ka Ia, far from the background). */
     private List<int[]> panel(GlThread gl) {
         BufferedImage material = snapshot(gl, COLOUR, Mode.MATERIAL);
         List<int[]> pixels = new ArrayList<>();
@@ -68,7 +68,7 @@ class TextureAsMaterialLabTest {
                 if (Images.channelDistance(material.getRGB(x, y), BACKGROUND) > 8) pixels.add(new int[] {x, y});
             }
         }
-        assertTrue(pixels.size() > SIZE * SIZE / 5, "the lit panel covers a fifth of the view; " + pixels.size() + " pixels");
+        assertTrue(pixels.size() > SIZE * SIZE / 5, "the lit globe covers a fifth of the view; " + pixels.size() + " pixels");
         return pixels;
     }
 
@@ -79,9 +79,10 @@ class TextureAsMaterialLabTest {
     /** Asserts P(c) = P(black) + c (P(white) - P(black)) on every panel pixel that white does not saturate. */
     private void assertLinearInTheTexture(GlThread gl, Mode mode, List<int[]> panel) {
         BufferedImage white = snapshot(gl, 0xffffff, mode), black = snapshot(gl, 0x000000, mode), coloured = snapshot(gl, COLOUR, mode);
-        int checked = 0;
+        int checked = 0, changedByTheTexture = 0;
         for (int[] p : panel) {
             int w = white.getRGB(p[0], p[1]), b = black.getRGB(p[0], p[1]), seen = coloured.getRGB(p[0], p[1]);
+            if (Images.channelDistance(w, b) > 20) changedByTheTexture++;
             if (channel(w, 0) >= 250 || channel(w, 1) >= 250 || channel(w, 2) >= 250) continue; // clamped at 1
             for (int c = 0; c < 3; c++) {
                 float expected = channel(b, c) + channel(COLOUR, c) / 255f * (channel(w, c) - channel(b, c));
@@ -93,7 +94,11 @@ class TextureAsMaterialLabTest {
             }
             checked++;
         }
-        assertTrue(checked > panel.size() / 2, mode.id() + ": most of the panel is unsaturated (" + checked + " of " + panel.size() + ")");
+        assertTrue(checked > panel.size() / 2, mode.id() + ": most of the globe is unsaturated (" + checked + " of " + panel.size() + ")");
+        // Linearity alone also holds for a shader that ignores the texture: the texture must change the lit side.
+        assertTrue(changedByTheTexture > panel.size() / 4, mode.id() + ": a white and a black texture differ by more than 20/255 on only "
+                + changedByTheTexture + " of " + panel.size() + " pixels of the globe");
+
     }
 
     /** The panel pixel where the material's highlight is brightest, and the one where the material is darkest. */
@@ -116,7 +121,7 @@ class TextureAsMaterialLabTest {
     void textureAsLabelShowsTheTextureColourWhateverTheLight(GlThread gl) {
         BufferedImage label = snapshot(gl, COLOUR, Mode.TEXTURE_AS_LABEL);
         for (int[] p : panel(gl)) {
-            Images.assertPixel(label, p[0], p[1], COLOUR, 1, "texture as label: the panel shows the texture colour, unlit");
+            Images.assertPixel(label, p[0], p[1], COLOUR, 1, "texture as label: the globe shows the texture colour, unlit");
         }
     }
 
