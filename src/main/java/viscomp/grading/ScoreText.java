@@ -124,10 +124,27 @@ public final class ScoreText {
             String ran = l.partial()
                     ? l.tests() + " of " + inLab + " tests run, " + l.testsPassed() + " passed"
                     : "all " + inLab + (inLab == 1 ? " test" : " tests") + " run, " + l.testsPassed() + " passed";
+            ran += unfinished(tests(results), lab);
             out.append(String.format(format, lab, ofPoints(l.score(), Math.max(l.labPoints(), l.maxScore())), ran).stripTrailing())
                     .append('\n');
         }
         out.append(String.format(format, "total", ofPoints(earned, of), "").stripTrailing()).append('\n');
+    }
+
+    /** ", 1 not done yet, 2 need another step first": the lab's graded tests that did not pass because of a stub. */
+    private static String unfinished(List<GradescopeResults.Test> tests, String lab) {
+        int notDone = 0, needs = 0;
+        for (GradescopeResults.Test t : tests) {
+            if (!lab(t).equals(lab) || t.extraData() == null || t.extraData().outcome() == null) continue;
+            if (t.extraData().outcome().equals("not-done")) notDone++;
+            if (t.extraData().outcome().equals("needs-step")) needs++;
+        }
+        return (notDone > 0 ? ", " + notDone + " not done yet" : "")
+                + (needs > 0 ? ", " + needs + (needs == 1 ? " needs" : " need") + " another step first" : "");
+    }
+
+    private static List<GradescopeResults.Test> tests(GradescopeResults results) {
+        return results.tests() == null ? List.of() : results.tests();
     }
 
     private static String lab(GradescopeResults.Test t) {

@@ -78,6 +78,21 @@ class ConsoleScoreTest {
         assertTrue(Files.exists(dir.resolve("grading/report.html")), "the report is written when the run could not: " + text);
     }
 
+    private static GradescopeResults.Test unfinished(String method, String outcome, String message) {
+        return new GradescopeResults.Test("raytrace-sphere: SphereTest." + method, 0, 2, GradescopeResults.FAILED,
+                outcome.toUpperCase() + " (0 of 2 points): " + message, "visible", List.of("raytrace-sphere"),
+                new GradescopeResults.Extra("raytrace-sphere", outcome, "T#m", "Step 2: t"));
+    }
+
+    @Test
+    void aLabsLineCountsItsTestsThatAreNotDoneYetOrNeedAnotherStep() {
+        Path file = results(true, 3, 0, test("near", true), unfinished("far", "not-done", "Ray tracer (raytrace-sphere) step 2: t"),
+                unfinished("inside", "needs-step", "needs raytrace-camera step 1 first: ..."));
+        List<String> lines = print(file, 0, Verdict.FAILED).strip().lines().toList();
+        assertEquals("  raytrace-sphere  2 of 7 points  3 of 4 tests run, 1 passed, 1 not done yet, 1 needs another step first",
+                lines.get(lines.size() - 2));
+    }
+
     @Test
     void everyTestPassingIsTheOnlyPass() {
         assertEquals(Verdict.PASSED,
