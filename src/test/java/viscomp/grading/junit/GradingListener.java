@@ -3,6 +3,7 @@ package viscomp.grading.junit;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.lang.reflect.Method;
+import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -144,6 +145,7 @@ public final class GradingListener implements TestExecutionListener {
     private int tests, passed, failed, skipped;
     private boolean finished;
     private long startNanos;
+    private long startMillis, readyMillis;
     private boolean warned;
 
     /** As the service loader makes it: the folders and project from the system properties the pom sets. */
@@ -185,6 +187,7 @@ public final class GradingListener implements TestExecutionListener {
     public synchronized void testPlanExecutionStarted(TestPlan plan) {
         guard(() -> {
             startNanos = System.nanoTime();
+            startMillis = System.currentTimeMillis();
             entries.clear();
             classes.clear();
             clearImages();
@@ -194,6 +197,7 @@ public final class GradingListener implements TestExecutionListener {
             for (TestIdentifier root : plan.getRoots()) {
                 for (TestIdentifier id : plan.getDescendants(root)) consider(id, names);
             }
+            readyMillis = System.currentTimeMillis();
             write();
         });
     }
@@ -607,6 +611,10 @@ public final class GradingListener implements TestExecutionListener {
         extra.put("labs", labs);
         extra.put("run", new GradescopeResults.Run(finished, selection, this.tests, passed, failed, skipped, knownLabs(),
                 List.copyOf(ungradedFailures)));
+        // When the test JVM started, JUnit's discovery ended, this listener had read the catalog of graded tests and this
+        // file was written, in ms since the epoch: bench/student-loop.sh splits Surefire's time with them.
+        extra.put("clock", Map.of("jvm_started_ms", ManagementFactory.getRuntimeMXBean().getStartTime(), "discovered_ms", startMillis,
+                "catalog_read_ms", readyMillis, "written_ms", System.currentTimeMillis()));
         long seconds = Math.round((System.nanoTime() - startNanos) / 1e9);
         String summary = "Points per lab:\n" + PointsTable.console(scores(), sheets);
         GradescopeResults results = new GradescopeResults(score, seconds, summary, tests, extra);
