@@ -76,6 +76,34 @@ public final class Images {
         }
     }
 
+    /** How many pixels of two images of one size differ by more than {@code tolerance}/255 in a channel. */
+    public static int pixelsOver(BufferedImage expected, BufferedImage actual, int tolerance) {
+        int over = 0;
+        for (int y = 0; y < expected.getHeight(); y++) {
+            for (int x = 0; x < expected.getWidth(); x++)
+                if (channelDistance(expected.getRGB(x, y), actual.getRGB(x, y)) > tolerance) over++;
+        }
+        return over;
+    }
+
+    /** The image with its rows in reverse order (upside down). */
+    public static BufferedImage flippedVertically(BufferedImage image) {
+        int w = image.getWidth(), h = image.getHeight();
+        BufferedImage out = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        for (int y = 0; y < h; y++) for (int x = 0; x < w; x++) out.setRGB(x, h - 1 - y, image.getRGB(x, y));
+        return out;
+    }
+
+    /**
+     * Whether {@code actual} is {@code expected} upside down: it does not match as it is, but flipped top to bottom it
+     * does (at most {@code allowedOver} pixels over {@code tolerance}). Images of different sizes are not.
+     */
+    public static boolean isUpsideDown(BufferedImage expected, BufferedImage actual, int tolerance, int allowedOver) {
+        if (expected.getWidth() != actual.getWidth() || expected.getHeight() != actual.getHeight()) return false;
+        return pixelsOver(expected, actual, tolerance) > allowedOver
+                && pixelsOver(expected, flippedVertically(actual), tolerance) <= allowedOver;
+    }
+
     /** Writes actual/expected/diff for a failed comparison; returns the folder. */
     public static Path writeFailure(String name, BufferedImage expected, BufferedImage actual, BufferedImage diff) {
         try {

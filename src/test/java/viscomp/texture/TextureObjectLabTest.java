@@ -18,6 +18,7 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
+import org.opentest4j.AssertionFailedError;
 
 import viscomp.gl.GlExtension;
 import viscomp.gl.GlThread;
@@ -47,7 +48,15 @@ class TextureObjectLabTest {
         BufferedImage grid = TextureGenerator.uvGrid(101, 50, 4, 2, true);
         File png = Images.write(grid, dir.resolve("odd.png"), "png");
         BufferedImage image = snapshot(gl, png, TextureObjectLab.RowOrder.TOP_ROW_FIRST, TextureObjectLab.Mode.LINEAR, 101, 50);
-        assertSimilar(grid, image, 1, 0, "texture-object-odd-width");
+        assertSimilar(grid, whicheverWayUp(grid, image), 1, 0, "texture-object-odd-width");
+    }
+
+    /**
+     * The picture the right way up if Step 4 drew it upside down: which way up is Step 4's test's to judge (it says
+     * so), so the tests of Steps 1 and 2 check their own step either way.
+     */
+    private static BufferedImage whicheverWayUp(BufferedImage expected, BufferedImage image) {
+        return Images.isUpsideDown(expected, image, 1, 0) ? Images.flippedVertically(image) : image;
     }
 
     @Test
@@ -58,7 +67,14 @@ class TextureObjectLabTest {
         File png = Images.write(grid, dir.resolve("grid.png"), "png");
         for (TextureObjectLab.RowOrder order : TextureObjectLab.RowOrder.values()) {
             BufferedImage image = snapshot(gl, png, order, TextureObjectLab.Mode.LINEAR, 96, 64);
-            assertSimilar(grid, image, 1, 0, "texture-object-" + order);
+            try {
+                assertSimilar(grid, image, 1, 0, "texture-object-" + order);
+            } catch (AssertionError e) {
+                if (!Images.isUpsideDown(grid, image, 1, 0)) throw e;
+                throw new AssertionFailedError("upside down with Step 0's " + order + " row order (the picture is the image"
+                        + " flipped top to bottom): the top corners need the t of the image's top row, and t = 0 is the first"
+                        + " row glTexImage2D read; " + e.getMessage(), e);
+            }
         }
     }
 
@@ -77,10 +93,17 @@ class TextureObjectLabTest {
     @Graded(lab = "texture-object", points = 2, hint = "Step 2: the mode's filter (GL_NEAREST or GL_LINEAR) for both"
             + " GL_TEXTURE_MIN_FILTER and GL_TEXTURE_MAG_FILTER, and the wrap mode in both s and t")
     void nearestShowsWholeTexelsWhereLinearBlendsThem(GlThread gl) {
-        // A 2x2 checkerboard magnified 32 times: NEAREST gives two colours only, LINEAR a ramp between them.
-        File png = Images.write(TextureGenerator.checkerboard(2, 2, 2, 0xffffff, 0x000000), dir.resolve("c.png"), "png");
+        // A checkerboard of 2x2-texel cells, 4 texels wide (rows of 12 bytes: Step 1's row alignment plays no part),
+        // magnified 16 times: NEAREST gives two colours only, LINEAR a ramp between them.
+        File png = Images.write(TextureGenerator.checkerboard(4, 4, 2, 0xffffff, 0x000000), dir.resolve("c.png"), "png");
         BufferedImage nearest = snapshot(gl, png, TextureObjectLab.RowOrder.TOP_ROW_FIRST, TextureObjectLab.Mode.NEAREST, 64, 64);
         BufferedImage linear = snapshot(gl, png, TextureObjectLab.RowOrder.TOP_ROW_FIRST, TextureObjectLab.Mode.LINEAR, 64, 64);
+        // Upside down is Step 4's (its own test says so): the filters are checked whichever way up the quad is drawn.
+        BufferedImage magnified = TextureGenerator.checkerboard(64, 64, 2, 0xffffff, 0x000000);
+        if (Images.isUpsideDown(magnified, nearest, 1, 0)) {
+            nearest = Images.flippedVertically(nearest);
+            linear = Images.flippedVertically(linear);
+        }
         for (int x = 0; x < 64; x++) {
             int v = nearest.getRGB(x, 10) & 0xff;
             assertEquals(x < 32 ? 255 : 0, v, "NEAREST at column " + x + " of the top row");
