@@ -70,7 +70,7 @@ public final class HtmlReport {
             pre { background: #f6f6f6; padding: .5em .7em; white-space: pre-wrap; margin: .4em 0; }
             .hint { margin: .3em 0; } .where { color: #444; font-family: ui-monospace, monospace; font-size: .92em; }
             .images { display: flex; gap: 1em; flex-wrap: wrap; margin: .5em 0; }
-            figure { margin: 0; } figure img { max-width: 360px; image-rendering: pixelated; border: 1px solid #bbb; background: #fff; }
+            figure { margin: 0; } figure img { width: 300px; height: auto; image-rendering: pixelated; border: 1px solid #bbb; background: #fff; }
             figcaption { font-size: .9em; color: #444; text-align: center; }
             .partial { color: #ef6c00; } .muted { color: #666; }
             """;
