@@ -65,6 +65,8 @@ public final class Main implements java.util.concurrent.Callable<Integer> {
             }
             Optional<String> stub = Stubs.stubMessage(ex);
             if (stub.isPresent()) {
+                // Recorded too, so a test that ran this command in its JVM (Main.run) is not done yet, not failed.
+                Stubs.reached(stub.get());
                 err.println(NOT_DONE_YET + stub.get());
                 return FAILED;
             }
