@@ -34,10 +34,14 @@ class ThisProjectsSkeletonTest {
         try (Stream<Path> files = Files.walk(out)) {
             for (Path f : files.filter(Files::isRegularFile).toList()) {
                 String rel = out.relativize(f).toString();
-                byte[] original = Files.readAllBytes(self.resolve(rel));
+                // The skeleton's README is the student README (docs/student/README.md), byte for byte.
+                String from = rel.equals("README.md") && Files.exists(self.resolve(SkeletonMaker.STUDENT_README))
+                        ? SkeletonMaker.STUDENT_README
+                        : rel;
+                byte[] original = Files.readAllBytes(self.resolve(from));
                 String text = new String(original, StandardCharsets.UTF_8);
                 boolean marked = SkeletonMaker.isMarked(rel) && !SolutionRegions.parse(rel, text).regions().isEmpty();
-                if (!marked) assertArrayEquals(original, Files.readAllBytes(f), rel + " is copied unchanged");
+                if (!marked) assertArrayEquals(original, Files.readAllBytes(f), rel + " is " + from + " unchanged");
                 else assertFalse(Files.readString(f).contains("END SOLUTION"), rel + " has its regions replaced");
             }
         }
