@@ -8,6 +8,7 @@ import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Comparator;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -82,7 +83,16 @@ class AccuracyBenchmarksTest {
             long front = rows.entrySet().stream().filter(e -> e.getKey().startsWith(scene + ",") && e.getValue().get("pareto") == 1)
                     .count();
             assertTrue(front >= 2, scene + ": the Pareto front has the fastest and the most accurate configuration at least: " + rows);
-            assertEquals(1.0, rows.get(scene + ", regular 1").get("pareto"), scene + ": the fastest configuration is on the front");
+            // Which configuration is fastest is a measurement (it changes with the machine's load); that the fastest and the
+            // most accurate measured ones are marked is the front's definition.
+            List<Map<String, Double>> ofScene = rows.entrySet().stream().filter(e -> e.getKey().startsWith(scene + ","))
+                    .map(Map.Entry::getValue).toList();
+            Map<String, Double> fastest = ofScene.stream().min(Comparator.comparingDouble((Map<String, Double> r) -> r.get("millis"))
+                    .thenComparingDouble(r -> r.get("rmse"))).orElseThrow();
+            Map<String, Double> mostAccurate = ofScene.stream().min(Comparator.comparingDouble((Map<String, Double> r) -> r.get("rmse"))
+                    .thenComparingDouble(r -> r.get("millis"))).orElseThrow();
+            assertEquals(1.0, fastest.get("pareto"), scene + ": the fastest configuration is on the front: " + fastest);
+            assertEquals(1.0, mostAccurate.get("pareto"), scene + ": the most accurate configuration is on the front: " + mostAccurate);
         }
     }
 
