@@ -53,21 +53,19 @@ import viscomp.raytrace.scene.SceneObject;
  * (0, 0, 2.435) looking at the centre of its box, up +y, 30 degrees, 512 x 512, one primary ray a pixel; a
  * constant shader, and a diffuse one with one point light for the shadow rays), and on tessellated spheres of
  * 1k to 1M triangles: build time, render time, rays per second, primitive and box tests per ray, memory per
- * triangle, 1 thread against all cores, and the comparison with Sunflow's kd-tree (DESIGN.md's numbers).
+ * triangle, 1 thread against all cores; and side by side with Sunflow's kd-tree, measured in the same run ({@link SideBySide}).
  *
  * <p>Renders go through {@link Renderer} (the times are its {@code renderMillis}: the structure already built,
- * as Sunflow's were measured); the scaling runs time the closest-hit kernel alone on one thread. Brute force
+ * as Sunflow's are); the scaling runs time the closest-hit kernel alone on one thread. Brute force
  * renders the same view smaller ({@code none-size}, default 64 x 64), its per-ray numbers compare directly.
  *
  * <p>Parameters ({@code --set KEY=VALUE}): {@code size} (512; quick 48), {@code none-size} (64; quick 12),
  * {@code max-triangles} (1000000; quick 4000), {@code scaling-size} (256; quick 32), {@code mesh}
- * (scenes/meshes/bunny.off; quick teapot.obj), {@code cold} (true: fresh-JVM builds in child processes; quick false).
+ * (scenes/meshes/bunny.off; quick teapot.obj), {@code cold} (true: fresh-JVM builds in child processes; quick false),
+ * {@code sunflow} (true: the side-by-side part, {@link SideBySide}, whose own parameters start with {@code sunflow-}; quick
+ * false), {@code parts} ({@code all}; {@code sunflow}: the side-by-side part alone; {@code kit}: all but it).
  */
 public final class AccelBenchmark implements Benchmark {
-    /** DESIGN.md: Sunflow 0.07.3 on this machine type, JVM warm, structure built (ms). */
-    static final double SUNFLOW_CONSTANT_1 = 121, SUNFLOW_CONSTANT_2 = 67, SUNFLOW_DIFFUSE_1 = 158, SUNFLOW_DIFFUSE_2 = 86,
-            SUNFLOW_BUILD_WARM = 220, SUNFLOW_BUILD_FRESH = 490;
-
     /** The Markdown description's format: the mesh, its triangles, the sizes of the renders and of the scaling runs. */
     private static final String DESCRIPTION = "`%s` (%,d triangles), DESIGN.md's view: pinhole at (0, 0, 2.435) looking at the "
             + "centre of the mesh's box, up +y, 30 degree field of view, %dx%d, one primary ray a pixel; *primary*: a constant "
@@ -101,14 +99,21 @@ public final class AccelBenchmark implements Benchmark {
     }
 
     /** What {@code --set} may change, checked. */
-    record Parameters(int size, int noneSize, int maxTriangles, int scalingSize, boolean cold, Path mesh) {
+    record Parameters(int size, int noneSize, int maxTriangles, int scalingSize, boolean cold, Path mesh, boolean kitParts,
+            boolean sunflow) {
         static Parameters of(BenchContext context) {
             boolean quick = context.quick();
             Parameters p = new Parameters(context.intParameter("size", quick ? 48 : 512),
                     context.intParameter("none-size", quick ? 12 : 64), context.intParameter("max-triangles", quick ? 4000 : 1_000_000),
                     context.intParameter("scaling-size", quick ? 32 : 256),
                     Boolean.parseBoolean(context.parameter("cold", quick ? "false" : "true")),
-                    Path.of(context.parameter("mesh", quick ? "scenes/meshes/teapot.obj" : "scenes/meshes/bunny.off")));
+                    Path.of(context.parameter("mesh", quick ? "scenes/meshes/teapot.obj" : "scenes/meshes/bunny.off")),
+                    !context.parameter("parts", "all").equals("sunflow"),
+                    !context.parameter("parts", "all").equals("kit")
+                            && Boolean.parseBoolean(context.parameter("sunflow", quick ? "false" : "true")));
+            if (!List.of("all", "kit", "sunflow").contains(context.parameter("parts", "all"))) {
+                throw new BadInputException("--set parts=all|kit|sunflow");
+            }
             if (p.size < 8 || p.noneSize < 4 || p.scalingSize < 8 || p.maxTriangles < 1000) {
                 throw new BadInputException("--set size >= 8, none-size >= 4, scaling-size >= 8, max-triangles >= 1000");
             }
@@ -198,16 +203,19 @@ public final class AccelBenchmark implements Benchmark {
         BenchResult run() {
             log.printf(Locale.ROOT, "accel: %s, %,d triangles, %dx%d, %d cores%n", p.mesh(), n, p.size(), p.size(), cores);
             log.flush();
-            builds();
-            renders();
-            scaling();
-            if (p.cold()) {
-                coldBvh = coldBuild("bvh", p.mesh(), 1, context.runs(), log);
-                coldKd = coldBuild("kdtree", p.mesh(), 1, context.runs(), log);
+            if (p.kitParts()) {
+                builds();
+                renders();
+                scaling();
+                if (p.cold()) {
+                    coldBvh = coldBuild("bvh", p.mesh(), 1, context.runs(), log);
+                    coldKd = coldBuild("kdtree", p.mesh(), 1, context.runs(), log);
+                }
+                charts();
+                result.note(targets());
+                result.note(structures());
             }
-            charts();
-            result.note(targets());
-            result.note(againstSunflow());
+            sideBySide();
             return result.build();
         }
 
@@ -229,6 +237,30 @@ public final class AccelBenchmark implements Benchmark {
                     .column("speedup", "speed-up over 1 thread", 2)
                     .plot("", "accel: time per ray against primitive tests per ray (bunny)", "primitive_tests_per_ray", "ns_per_ray",
                             true, true);
+        }
+
+        /** Part 5: side by side with Sunflow, in child JVMs; its table, warm-up curve and rows (or why it did not run). */
+        private void sideBySide() {
+            if (!p.sunflow()) {
+                result.note("**Side by side with Sunflow**: not run in this run (`--set sunflow=true`; off with `--quick`).");
+                return;
+            }
+            if (!p.isBunny()) {
+                result.note("**Side by side with Sunflow**: not run: its scenes are the bunny's (`--set mesh=scenes/meshes/bunny.off`).");
+                return;
+            }
+            SideBySide.Outcome o = new SideBySide(context, Path.of(System.getProperty("java.io.tmpdir"), "viscomp-bench-sunflow"))
+                    .run(mesh);
+            if (o.missing() != null) {
+                result.note("**Side by side with Sunflow: not run**: " + o.missing() + ".");
+                return;
+            }
+            o.rows().forEach(
+                    r -> result.row(r.label(), r.timing(), new Numbers(r.triangles(), r.threads(), Double.NaN, Double.NaN, Double.NaN,
+                            Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN).values()));
+            result.note(o.table());
+            result.note(o.summary());
+            result.chart("warmup", r -> o.curve());
         }
 
         /** Part 1: builds of the mesh, warm, timed in turns. */
@@ -449,7 +481,7 @@ public final class AccelBenchmark implements Benchmark {
             target(t, "BVH build under 150 ms for " + meshName + " on one core (warm)", "< 150", bvhBuild1 < 150,
                     String.format(Locale.ROOT, "%.1f ms", bvhBuild1));
             if (!Double.isNaN(coldBvh)) {
-                target(t, "the same in a fresh JVM (not a target; Sunflow: 490 ms)", "< 150", coldBvh < 150,
+                target(t, "the same in a fresh JVM (not a target)", "< 150", coldBvh < 150,
                         String.format(Locale.ROOT, "%.1f ms", coldBvh));
             }
             if (cores > 1) {
@@ -464,40 +496,34 @@ public final class AccelBenchmark implements Benchmark {
             return t.toString();
         }
 
-        /** This run beside DESIGN.md's numbers for Sunflow (comparable only on the anchor). */
-        private String againstSunflow() {
+        /** The kit's two structures side by side in this JVM: traces and builds (Sunflow's side is {@link SideBySide}'s). */
+        private String structures() {
             String all = threadsLabel(cores);
-            String notComparable = p.isAnchor()
-                    ? ""
-                    : "; **not comparable here**: Sunflow's numbers are for bunny.off at 512x512, "
-                            + "this run is " + p.mesh().getFileName() + " at " + p.size() + "x" + p.size();
-            StringBuilder s = new StringBuilder("**Against Sunflow 0.07.3's kd-tree** (DESIGN.md: the same view, JVM warm, structure "
-                    + "built; Sunflow's runs vary by about 15% between JVMs). Ours: the median of the runs, and in brackets the fastest "
-                    + "run, which other work on a shared machine can only slow" + notComparable + ":\n\n"
-                    + "| | Sunflow | bvh | kdtree |\n|---|---:|---:|---:|\n");
-            sunflowRow(s, "trace, constant shader, 1 thread", SUNFLOW_CONSTANT_1, Shading.PRIMARY, 1);
-            if (cores > 1) sunflowRow(s, "trace, constant shader, " + all, SUNFLOW_CONSTANT_2, Shading.PRIMARY, cores);
-            sunflowRow(s, "diffuse shader and a point light, 1 thread", SUNFLOW_DIFFUSE_1, Shading.SHADOW, 1);
-            if (cores > 1) sunflowRow(s, "diffuse shader and a point light, " + all, SUNFLOW_DIFFUSE_2, Shading.SHADOW, cores);
-            s.append(String.format(Locale.ROOT, "| build, warm, 1 thread | %.0f ms | %.0f ms | %.0f ms |%n", SUNFLOW_BUILD_WARM,
-                    buildMillis(AcceleratorKind.BVH, 1), buildMillis(AcceleratorKind.KDTREE, 1)));
+            StringBuilder s = new StringBuilder("**The kit's structures in this JVM** (the median of the runs, and in brackets the fastest "
+                    + "run, which other work on a shared machine can only slow):\n\n| | bvh | kdtree |\n|---|---:|---:|\n");
+            structureRow(s, "trace, constant shader, 1 thread", Shading.PRIMARY, 1);
+            if (cores > 1) structureRow(s, "trace, constant shader, " + all, Shading.PRIMARY, cores);
+            structureRow(s, "diffuse shader and a point light, 1 thread", Shading.SHADOW, 1);
+            if (cores > 1) structureRow(s, "diffuse shader and a point light, " + all, Shading.SHADOW, cores);
+            s.append(String.format(Locale.ROOT, "| build, warm, 1 thread | %.0f ms | %.0f ms |%n", buildMillis(AcceleratorKind.BVH, 1),
+                    buildMillis(AcceleratorKind.KDTREE, 1)));
             if (cores > 1) {
-                s.append(String.format(Locale.ROOT, "| build, warm, %s | | %.0f ms | %.0f ms |%n", all,
-                        buildMillis(AcceleratorKind.BVH, cores), buildMillis(AcceleratorKind.KDTREE, cores)));
+                s.append(String.format(Locale.ROOT, "| build, warm, %s | %.0f ms | %.0f ms |%n", all,
+                        buildMillis(AcceleratorKind.BVH, cores),
+                        buildMillis(AcceleratorKind.KDTREE, cores)));
             }
-            s.append(String.format(Locale.ROOT, "| build, fresh JVM, 1 thread | %.0f ms | %s | %s |%n", SUNFLOW_BUILD_FRESH, ms(coldBvh),
-                    ms(coldKd)));
+            s.append(String.format(Locale.ROOT, "| build, fresh JVM, 1 thread | %s | %s |%n", ms(coldBvh), ms(coldKd)));
             long shadowRays = rendered.get(new Render(AcceleratorKind.BVH, Shading.SHADOW, 1, p.size())).stats().counts().rays.shadow;
             s.append(String.format(Locale.ROOT, "%nThis JVM's first BVH build (1 thread, before any warm-up, after the mesh was read): "
-                    + "%.0f ms. Shadow rays cast: %,d (Sunflow: about 98k).", firstBuild, shadowRays));
+                    + "%.0f ms. Shadow rays cast: %,d.", firstBuild, shadowRays));
             return s.toString();
         }
 
         private double buildMillis(AcceleratorKind kind, int threads) { return builds.get(new Build(kind, threads)).medianMillis(); }
 
-        /** A row of the Sunflow table: Sunflow's time, then ours for the BVH and the kd-tree, median and (fastest). */
-        private void sunflowRow(StringBuilder s, String what, double sunflow, Shading shading, int threads) {
-            s.append(String.format(Locale.ROOT, "| %s | %.0f ms | %s | %s |%n", what, sunflow, both(AcceleratorKind.BVH, shading, threads),
+        /** A row of the structures' table: the BVH's and the kd-tree's render times, median and (fastest). */
+        private void structureRow(StringBuilder s, String what, Shading shading, int threads) {
+            s.append(String.format(Locale.ROOT, "| %s | %s | %s |%n", what, both(AcceleratorKind.BVH, shading, threads),
                     both(AcceleratorKind.KDTREE, shading, threads)));
         }
 
@@ -555,7 +581,7 @@ public final class AccelBenchmark implements Benchmark {
     static double coldBuild(String kind, Path mesh, int threads, int runs, PrintWriter log) {
         try {
             String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-            String classpath = Path.of(AccelBenchmark.class.getProtectionDomain().getCodeSource().getLocation().toURI()).toString();
+            String classpath = classPath();
             double[] ms = new double[runs];
             for (int i = 0; i < runs; i++) {
                 Process p = new ProcessBuilder(java, "-cp", classpath, ColdBuild.class.getName(), kind, mesh.toAbsolutePath().toString(),
@@ -576,6 +602,22 @@ public final class AccelBenchmark implements Benchmark {
             log.println("  fresh-JVM builds not measured: " + e.getMessage());
             log.flush();
             return Double.NaN;
+        }
+    }
+
+    /** The class path the kit runs from (its jar, or the test run's class path). */
+    static String classPath() {
+        String jar = jarFile();
+        return jar != null ? jar : System.getProperty("java.class.path");
+    }
+
+    /** The kit's jar, or null when it runs from class folders (tests, exec:java). */
+    static String jarFile() {
+        try {
+            Path p = Path.of(AccelBenchmark.class.getProtectionDomain().getCodeSource().getLocation().toURI());
+            return Files.isRegularFile(p) && p.toString().endsWith(".jar") ? p.toString() : null;
+        } catch (java.net.URISyntaxException e) {
+            return null;
         }
     }
 

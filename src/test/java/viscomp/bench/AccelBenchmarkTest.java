@@ -65,7 +65,8 @@ class AccelBenchmarkTest {
         }
         assertTrue(rows.get("bvh build, 1 thread").get("bytes_per_triangle") <= 64, "the BVH's bytes per triangle");
         String md = Files.readString(out.resolve("accel.md"));
-        assertTrue(md.contains("The issue's targets") && md.contains("Against Sunflow") && md.contains("not comparable here"), md);
+        assertTrue(md.contains("The issue's targets") && md.contains("The kit's structures")
+                && md.contains("Side by side with Sunflow**: not run in this run"), md);
     }
 
     @Test
