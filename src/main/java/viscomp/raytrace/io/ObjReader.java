@@ -1,10 +1,7 @@
 package viscomp.raytrace.io;
 
-import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
 
 import viscomp.BadInputException;
@@ -21,13 +18,13 @@ final class ObjReader {
     private static final Set<String> IGNORED = Set.of("o", "g", "s", "mtllib", "l", "p", "vp");
 
     static MeshData read(String file, byte[] bytes) {
-        String[] lines = new String(bytes, StandardCharsets.UTF_8).split("\r?\n", -1);
+        String[] lines = MeshReaders.lines(bytes);
         List<double[]> v = new ArrayList<>(), vt = new ArrayList<>(), vn = new ArrayList<>();
         // Each distinct (v, vt, vn) corner becomes one vertex of the mesh.
-        Map<Long, Integer> vertexOf = new HashMap<>();
+        CornerIds vertexOf = new CornerIds();
         List<int[]> corners = new ArrayList<>(); // (v, vt, vn) per mesh vertex, 0-based, -1 when absent
         List<String> partNames = new ArrayList<>();
-        List<List<Integer>> partTriangles = new ArrayList<>();
+        List<IntList> partTriangles = new ArrayList<>();
         String material = null;
         boolean allHaveUv = true, allHaveNormal = true;
         for (int li = 0; li < lines.length; li++) {
@@ -55,7 +52,7 @@ final class ObjReader {
                     if (t.length < 4) throw new BadInputException(file, line, "a face needs at least 3 corners, found " + (t.length - 1));
                     int[] face = new int[t.length - 1];
                     for (int c = 1; c < t.length; c++) {
-                        String[] parts = t[c].split("/", -1);
+                        String[] parts = t[c].indexOf('/') < 0 ? new String[] {t[c]} : t[c].split("/", -1);
                         int iv = index(parts[0], v.size(), file, line, "vertex");
                         boolean hasUv = parts.length > 1 && !parts[1].isEmpty();
                         int it = hasUv ? index(parts[1], vt.size(), file, line, "texture coordinate") : -1;
@@ -63,21 +60,17 @@ final class ObjReader {
                         allHaveUv &= it >= 0;
                         allHaveNormal &= in >= 0;
                         long key = ((long) iv << 42) ^ ((long) (it + 1) << 21) ^ (in + 1);
-                        Integer id = vertexOf.get(key);
-                        if (id == null) {
-                            id = corners.size();
-                            vertexOf.put(key, id);
-                            corners.add(new int[] {iv, it, in});
-                        }
+                        int id = vertexOf.idOf(key, corners.size());
+                        if (id == corners.size()) corners.add(new int[] {iv, it, in});
                         face[c - 1] = id;
                     }
                     int part = partNames.indexOf(material);
                     if (part < 0) {
                         partNames.add(material);
-                        partTriangles.add(new ArrayList<>());
+                        partTriangles.add(new IntList());
                         part = partNames.size() - 1;
                     }
-                    List<Integer> tris = partTriangles.get(part);
+                    IntList tris = partTriangles.get(part);
                     for (int k = 1; k + 1 < face.length; k++) {
                         tris.add(face[0]);
                         tris.add(face[k]);
@@ -104,10 +97,67 @@ final class ObjReader {
         }
         List<MeshData.Part> parts = new ArrayList<>();
         for (int p = 0; p < partNames.size(); p++) {
-            parts.add(new MeshData.Part(partNames.get(p), partTriangles.get(p).stream().mapToInt(Integer::intValue).toArray()));
+            parts.add(new MeshData.Part(partNames.get(p), partTriangles.get(p).toArray()));
         }
         if (parts.isEmpty()) throw new BadInputException(file, lines.length, "the OBJ file has no faces");
         return new MeshData(file, positions, normals, uvs, parts);
+    }
+
+    /** A growable int array (a List<Integer> boxes every index of a mesh of a million triangles). */
+    static final class IntList {
+        private int[] values = new int[1024];
+        private int size;
+
+        void add(int v) {
+            if (size == values.length) values = java.util.Arrays.copyOf(values, 2 * size);
+            values[size++] = v;
+        }
+
+        int[] toArray() { return java.util.Arrays.copyOf(values, size); }
+    }
+
+    /** The mesh vertex of each distinct (v, vt, vn) key: an open-addressing hash table of longs, no boxing. */
+    static final class CornerIds {
+        private long[] keys = new long[1 << 12];
+        private int[] ids = new int[1 << 12];
+        private boolean[] used = new boolean[1 << 12];
+        private int size;
+
+        /** The id of {@code key}, or {@code next} (then remembered as its id) if it is new. */
+        int idOf(long key, int next) {
+            if (2 * (size + 1) > keys.length) grow();
+            int mask = keys.length - 1;
+            for (int i = slot(key, mask);; i = (i + 1) & mask) {
+                if (!used[i]) {
+                    used[i] = true;
+                    keys[i] = key;
+                    ids[i] = next;
+                    size++;
+                    return next;
+                }
+                if (keys[i] == key) return ids[i];
+            }
+        }
+
+        private static int slot(long key, int mask) { return (int) ((key * 0x9E3779B97F4A7C15L) >>> 40) & mask; }
+
+        private void grow() {
+            long[] oldKeys = keys;
+            int[] oldIds = ids;
+            boolean[] oldUsed = used;
+            keys = new long[2 * oldKeys.length];
+            ids = new int[keys.length];
+            used = new boolean[keys.length];
+            int mask = keys.length - 1;
+            for (int j = 0; j < oldKeys.length; j++) {
+                if (!oldUsed[j]) continue;
+                int i = slot(oldKeys[j], mask);
+                while (used[i]) i = (i + 1) & mask;
+                used[i] = true;
+                keys[i] = oldKeys[j];
+                ids[i] = oldIds[j];
+            }
+        }
     }
 
     /** An OBJ index (1-based, or negative from the end) to 0-based, checked against the count read so far. */

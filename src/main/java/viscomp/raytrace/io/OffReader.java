@@ -1,7 +1,5 @@
 package viscomp.raytrace.io;
 
-import java.nio.charset.StandardCharsets;
-import java.util.ArrayList;
 import java.util.List;
 
 import viscomp.BadInputException;
@@ -15,7 +13,7 @@ final class OffReader {
     private OffReader() {}
 
     static MeshData read(String file, byte[] bytes) {
-        String[] lines = new String(bytes, StandardCharsets.UTF_8).split("\r?\n", -1);
+        String[] lines = MeshReaders.lines(bytes);
         int li = 0;
         // The header keyword, optionally followed by the counts on the same line.
         String[] t = null;
@@ -53,7 +51,7 @@ final class OffReader {
             for (int k = 0; k < 3; k++) positions[3 * v + k] = MeshReaders.number(p[k], file, li, "vertex " + v + " " + "xyz".charAt(k));
             v++;
         }
-        List<Integer> tris = new ArrayList<>();
+        ObjReader.IntList tris = new ObjReader.IntList();
         int f = 0;
         while (f < faces) {
             if (li >= lines.length) throw new BadInputException(file, li, "the file ends after " + f + " of " + faces + " faces");
@@ -78,6 +76,6 @@ final class OffReader {
             f++;
         }
         return new MeshData(file, positions, null, null,
-                List.of(new MeshData.Part(null, tris.stream().mapToInt(Integer::intValue).toArray())));
+                List.of(new MeshData.Part(null, tris.toArray())));
     }
 }
