@@ -23,7 +23,8 @@ import viscomp.raytrace.render.Renderer;
  *
  * <p>Arguments: {@code MESH.obj primary|shadow THREADS RENDERS SIZE EYE TARGET LIGHT bvh|kdtree}. Prints one line
  * per render: the whole call's milliseconds (build included), the render alone's (the structure built), the shadow
- * rays and the primitive tests.
+ * rays, the primitive tests, and the CPU milliseconds of this thread in the call (on one thread the render runs on it:
+ * a figure that other work on a shared machine disturbs far less than wall time).
  */
 public final class KitDriver {
     private KitDriver() {}
@@ -39,12 +40,13 @@ public final class KitDriver {
                 : Material.builder("constant").ambient(Color.gray(0.8)).build();
         List<Light> lights = shadow ? List.of(new PointLight(light, Color.WHITE, Attenuation.NONE)) : List.of();
         var scene = AccelBenchmark.bunnyScene(mesh, eye, target, size, material, lights);
+        var cpu = java.lang.management.ManagementFactory.getThreadMXBean();
         for (int i = 0; i < renders; i++) {
-            long start = System.nanoTime();
+            long start = System.nanoTime(), cpuStart = cpu.getCurrentThreadCpuTime();
             RenderStats st = Renderer.render(scene, new RenderOptions(threads, kind), null).stats();
-            double whole = (System.nanoTime() - start) / 1e6;
-            System.out.printf(Locale.ROOT, "%.3f %.3f %d %d%n", whole, st.renderMillis(), st.counts().rays.shadow,
-                    st.counts().tests.primitive);
+            double whole = (System.nanoTime() - start) / 1e6, cpuMillis = (cpu.getCurrentThreadCpuTime() - cpuStart) / 1e6;
+            System.out.printf(Locale.ROOT, "%.3f %.3f %d %d %.3f%n", whole, st.renderMillis(), st.counts().rays.shadow,
+                    st.counts().tests.primitive, cpuMillis);
         }
     }
 

@@ -139,19 +139,37 @@ public final class Renderer {
         return c;
     }
 
+    /** The rows 0 .. rows - 1 in bit-reversed order (0, 1/2, 1/4, 3/4, 1/8, ... of the height): spread from the start. */
+    static int[] rowOrder(int rows) {
+        int bits = 32 - Integer.numberOfLeadingZeros(Math.max(1, rows - 1));
+        int[] order = new int[rows];
+        int k = 0;
+        for (int i = 0; k < rows; i++) {
+            int row = bits == 0 ? 0 : Integer.reverse(i) >>> (32 - bits);
+            if (row < rows) order[k++] = row;
+        }
+        return order;
+    }
+
     private interface RowJob {
         void render(int y, TraceContext ctx);
     }
 
-    /** Runs {@code job} for every row on the contexts' threads (one thread per context), rows handed out in order. */
+    /**
+     * Runs {@code job} for every row on the contexts' threads (one thread per context), rows handed out in
+     * {@link #rowOrder}: a fresh JVM's compiler profiles the hot loops on rows from all over the image, not only on the
+     * top rows' rays (which all go up and mostly miss), whose one-sided branches it would otherwise compile away and
+     * have to recompile further down (measured: docs/acceleration.md, "Warm-up"). Each pixel is independent of the order.
+     */
     private static void parallelRows(List<TraceContext> contexts, int rows, RowJob job) {
+        int[] order = rowOrder(rows);
         AtomicInteger next = new AtomicInteger();
         List<Thread> workers = new ArrayList<>();
         RuntimeException[] failure = new RuntimeException[1];
         for (TraceContext ctx : contexts) {
             Runnable work = () -> {
                 try {
-                    for (int y; (y = next.getAndIncrement()) < rows;) job.render(y, ctx);
+                    for (int i; (i = next.getAndIncrement()) < rows;) job.render(order[i], ctx);
                 } catch (RuntimeException | Error e) {
                     synchronized (failure) {
                         if (failure[0] == null) failure[0] = e instanceof RuntimeException re ? re : new IllegalStateException(e);

@@ -48,4 +48,20 @@ class DeterminismTest {
         assertEquals(one.stats().counts().tests.primitive, three.stats().counts().tests.primitive);
         assertEquals(40 * 30 * 4, one.stats().counts().rays.primary);
     }
+
+    @Test
+    void rowsAreHandedOutOnceEachSpreadOverTheImageFromTheStart() {
+        for (int rows : new int[] {1, 2, 3, 5, 30, 512, 1000}) {
+            int[] order = Renderer.rowOrder(rows);
+            boolean[] seen = new boolean[rows];
+            for (int row : order) {
+                assertEquals(false, seen[row], rows + " rows: row " + row + " twice");
+                seen[row] = true;
+            }
+            assertEquals(rows, order.length, rows + " rows");
+        }
+        int[] order = Renderer.rowOrder(512);
+        assertArrayEquals(new int[] {0, 256, 128, 384, 64, 320, 192, 448}, java.util.Arrays.copyOf(order, 8),
+                "the first rows come from all over the image (bit-reversed order)");
+    }
 }
