@@ -27,8 +27,41 @@ final class ObjReader {
         List<IntList> partTriangles = new ArrayList<>();
         String material = null;
         boolean allHaveUv = true, allHaveNormal = true;
+        LineScanner scan = new LineScanner();
+        int[] fastFace = new int[16];
         for (int li = 0; li < lines.length; li++) {
             int line = li + 1;
+            // The common lines ("v x y z", "f i j k" with plain indices) read in place, without tokens; anything else,
+            // errors included, by the general code below, which names the problem.
+            if (scan.reset(lines[li]).keyword('v')) {
+                double x = scan.number(), y = scan.number(), z = scan.number();
+                if (scan.atEnd() && !Double.isNaN(x + y + z)) {
+                    v.add(new double[] {x, y, z});
+                    continue;
+                }
+            } else if (scan.keyword('f')) {
+                int count = 0;
+                boolean plain = true;
+                while (plain && !scan.atEnd()) {
+                    int i = scan.integer();
+                    int zeroBased = i > 0 ? i - 1 : v.size() + i;
+                    plain = i != 0 && i != Integer.MIN_VALUE && zeroBased >= 0 && zeroBased < v.size();
+                    if (count == fastFace.length) fastFace = java.util.Arrays.copyOf(fastFace, 2 * count);
+                    fastFace[count++] = zeroBased;
+                }
+                if (plain && count >= 3) {
+                    allHaveUv = allHaveNormal = false;
+                    int[] face = new int[count];
+                    for (int c = 0; c < count; c++) {
+                        int iv = fastFace[c];
+                        int id = vertexOf.idOf((long) iv << 42, corners.size());
+                        if (id == corners.size()) corners.add(new int[] {iv, -1, -1});
+                        face[c] = id;
+                    }
+                    addFace(face, material, partNames, partTriangles);
+                    continue;
+                }
+            }
             String[] t = MeshReaders.tokens(lines[li]);
             if (t.length == 0) continue;
             switch (t[0]) {
@@ -64,18 +97,7 @@ final class ObjReader {
                         if (id == corners.size()) corners.add(new int[] {iv, it, in});
                         face[c - 1] = id;
                     }
-                    int part = partNames.indexOf(material);
-                    if (part < 0) {
-                        partNames.add(material);
-                        partTriangles.add(new IntList());
-                        part = partNames.size() - 1;
-                    }
-                    IntList tris = partTriangles.get(part);
-                    for (int k = 1; k + 1 < face.length; k++) {
-                        tris.add(face[0]);
-                        tris.add(face[k]);
-                        tris.add(face[k + 1]);
-                    }
+                    addFace(face, material, partNames, partTriangles);
                 }
                 default -> {
                     if (!IGNORED.contains(t[0])) {
@@ -101,6 +123,22 @@ final class ObjReader {
         }
         if (parts.isEmpty()) throw new BadInputException(file, lines.length, "the OBJ file has no faces");
         return new MeshData(file, positions, normals, uvs, parts);
+    }
+
+    /** A face's triangles, a fan from its first corner, into its material's part. */
+    private static void addFace(int[] face, String material, List<String> partNames, List<IntList> partTriangles) {
+        int part = partNames.indexOf(material);
+        if (part < 0) {
+            partNames.add(material);
+            partTriangles.add(new IntList());
+            part = partNames.size() - 1;
+        }
+        IntList tris = partTriangles.get(part);
+        for (int k = 1; k + 1 < face.length; k++) {
+            tris.add(face[0]);
+            tris.add(face[k]);
+            tris.add(face[k + 1]);
+        }
     }
 
     /** A growable int array (a List<Integer> boxes every index of a mesh of a million triangles). */

@@ -42,8 +42,20 @@ final class OffReader {
         if (vertices < 0 || faces < 0) throw new BadInputException(file, countsLine, "counts must not be negative");
         double[] positions = new double[3 * vertices];
         int v = 0;
+        LineScanner scan = new LineScanner();
         while (v < vertices) {
             if (li >= lines.length) throw new BadInputException(file, li, "the file ends after " + v + " of " + vertices + " vertices");
+            // The common line (three plain numbers) in place; anything else, errors included, the general way.
+            scan.reset(lines[li]);
+            double x = scan.number(), y = scan.number(), z = scan.number();
+            if (!Double.isNaN(x + y + z)) {
+                positions[3 * v] = x;
+                positions[3 * v + 1] = y;
+                positions[3 * v + 2] = z;
+                li++;
+                v++;
+                continue;
+            }
             String[] p = MeshReaders.tokens(lines[li]);
             li++;
             if (p.length == 0) continue;
@@ -55,10 +67,25 @@ final class OffReader {
         int f = 0;
         while (f < faces) {
             if (li >= lines.length) throw new BadInputException(file, li, "the file ends after " + f + " of " + faces + " faces");
+            int n = scan.reset(lines[li]).integer();
+            if (n >= 3 && n <= lines[li].length() / 2) { // each index takes at least two characters
+                int[] face = new int[n];
+                boolean plain = true;
+                for (int k = 0; k < n && plain; k++) {
+                    face[k] = scan.integer();
+                    plain = face[k] >= 0 && face[k] < vertices;
+                }
+                if (plain) {
+                    fan(face, tris);
+                    li++;
+                    f++;
+                    continue;
+                }
+            }
             String[] p = MeshReaders.tokens(lines[li]);
             li++;
             if (p.length == 0) continue;
-            int n = MeshReaders.integer(p[0], file, li, "corner count");
+            n = MeshReaders.integer(p[0], file, li, "corner count");
             if (n < 3) throw new BadInputException(file, li, "a face needs at least 3 corners, found " + n);
             if (p.length < n + 1) throw new BadInputException(file, li, "the face lists " + (p.length - 1) + " indices, expected " + n);
             int[] face = new int[n];
@@ -68,14 +95,19 @@ final class OffReader {
                     throw new BadInputException(file, li, "vertex index " + face[k] + " is out of range 0.." + (vertices - 1));
                 }
             }
-            for (int k = 1; k + 1 < n; k++) {
-                tris.add(face[0]);
-                tris.add(face[k]);
-                tris.add(face[k + 1]);
-            }
+            fan(face, tris);
             f++;
         }
         return new MeshData(file, positions, null, null,
                 List.of(new MeshData.Part(null, tris.toArray())));
+    }
+
+    /** A polygon's triangles: a fan from its first corner. */
+    private static void fan(int[] face, ObjReader.IntList tris) {
+        for (int k = 1; k + 1 < face.length; k++) {
+            tris.add(face[0]);
+            tris.add(face[k]);
+            tris.add(face[k + 1]);
+        }
     }
 }
