@@ -23,8 +23,9 @@ import viscomp.raytrace.render.Renderer;
  *
  * <p>Arguments: {@code MESH.obj primary|shadow THREADS RENDERS SIZE EYE TARGET LIGHT bvh|kdtree}. Prints one line
  * per render: the whole call's milliseconds (build included), the render alone's (the structure built), the shadow
- * rays, the primitive tests, and the CPU milliseconds of this thread in the call (on one thread the render runs on it:
- * a figure that other work on a shared machine disturbs far less than wall time).
+ * rays, the primitive tests, the CPU milliseconds of this thread in the call (on one thread the render runs on it),
+ * and the CPU milliseconds of the whole process in the render alone (all threads, the build's excluded; a figure that
+ * other work on a shared machine disturbs far less than wall time, as {@link SunflowDriver}'s).
  */
 public final class KitDriver {
     private KitDriver() {}
@@ -41,12 +42,19 @@ public final class KitDriver {
         List<Light> lights = shadow ? List.of(new PointLight(light, Color.WHITE, Attenuation.NONE)) : List.of();
         var scene = AccelBenchmark.bunnyScene(mesh, eye, target, size, material, lights);
         var cpu = java.lang.management.ManagementFactory.getThreadMXBean();
+        var process = (com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+        long[] renderStart = new long[1];
         for (int i = 0; i < renders; i++) {
             long start = System.nanoTime(), cpuStart = cpu.getCurrentThreadCpuTime();
-            RenderStats st = Renderer.render(scene, new RenderOptions(threads, kind), null).stats();
+            // The process's CPU from the first finished row (the structure built by then) to the end of the render.
+            RenderStats st = Renderer.render(scene, new RenderOptions(threads, kind), rows -> {
+                if (rows == 1) renderStart[0] = process.getProcessCpuTime();
+            }).stats();
+            // Scaled by rows / (rows - 1) for the first row, which ran before the start was taken.
+            double renderCpu = (process.getProcessCpuTime() - renderStart[0]) / 1e6 * size / (size - 1);
             double whole = (System.nanoTime() - start) / 1e6, cpuMillis = (cpu.getCurrentThreadCpuTime() - cpuStart) / 1e6;
-            System.out.printf(Locale.ROOT, "%.3f %.3f %d %d %.3f%n", whole, st.renderMillis(), st.counts().rays.shadow,
-                    st.counts().tests.primitive, cpuMillis);
+            System.out.printf(Locale.ROOT, "%.3f %.3f %d %d %.3f %.3f%n", whole, st.renderMillis(), st.counts().rays.shadow,
+                    st.counts().tests.primitive, cpuMillis, renderCpu);
         }
     }
 

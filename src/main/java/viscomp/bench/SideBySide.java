@@ -154,6 +154,7 @@ final class SideBySide {
         for (String mesh : meshes.keySet())
             for (String shading : SHADINGS) for (int t : threadCounts) warms.add(new Warm(mesh, shading, t));
         Map<Warm, List<double[]>> kitRuns = new LinkedHashMap<>(), kitWhole = new LinkedHashMap<>(), sunflowRuns = new LinkedHashMap<>();
+        Map<Warm, List<double[]>> kitCpu = new LinkedHashMap<>(), sunflowCpu = new LinkedHashMap<>();
         Map<Warm, long[]> kitCounts = new HashMap<>();
         int total = warmups + renders;
         for (int round = 0; round < jvms; round++) {
@@ -167,19 +168,25 @@ final class SideBySide {
                 List<String[]> kitLines = child(kit);
                 kitRuns.computeIfAbsent(w, k -> new ArrayList<>()).add(column(kitLines, 1));
                 kitWhole.computeIfAbsent(w, k -> new ArrayList<>()).add(column(kitLines, 0));
+                kitCpu.computeIfAbsent(w, k -> new ArrayList<>()).add(column(kitLines, 5));
                 kitCounts.put(w, new long[] {Long.parseLong(kitLines.get(0)[2]), Long.parseLong(kitLines.get(0)[3])});
                 List<String> sf = new ArrayList<>(List.of(java(), "-cp", driverPath, SunflowDriver.class.getName()));
                 sf.addAll(args);
-                sunflowRuns.computeIfAbsent(w, k -> new ArrayList<>()).add(column(child(sf), 0));
+                List<String[]> sfLines = child(sf);
+                sunflowRuns.computeIfAbsent(w, k -> new ArrayList<>()).add(column(sfLines, 0));
+                sunflowCpu.computeIfAbsent(w, k -> new ArrayList<>()).add(column(sfLines, 1));
                 double kitMs = median(tail(last(kitRuns.get(w)), renders)), sfMs = median(tail(last(sunflowRuns.get(w)), renders));
-                log.printf(Locale.ROOT, "  warm %-52s round %d: kit %7.1f ms, Sunflow %7.1f ms, ratio %.2f%n", w.label(), round + 1, kitMs,
-                        sfMs, sfMs / kitMs);
+                double kitCpuMs = median(tail(last(kitCpu.get(w)), renders)), sfCpuMs = median(tail(last(sunflowCpu.get(w)), renders));
+                log.printf(Locale.ROOT,
+                        "  warm %-52s round %d: kit %7.1f ms (CPU %7.1f), Sunflow %7.1f ms (CPU %7.1f), ratio %.2f (CPU %.2f)%n",
+                        w.label(), round + 1, kitMs, kitCpuMs, sfMs, sfCpuMs, sfMs / kitMs, sfCpuMs / kitCpuMs);
                 log.flush();
             }
         }
 
         // Cold: whole processes in turns.
         Map<String, double[]> coldKit = new LinkedHashMap<>(), coldSunflow = new LinkedHashMap<>();
+        Map<String, double[]> coldKitCpu = new LinkedHashMap<>(), coldSunflowCpu = new LinkedHashMap<>();
         String jar = AccelBenchmark.jarFile();
         for (int round = 0; round < coldRuns; round++) {
             for (String mesh : meshes.keySet()) {
@@ -187,18 +194,19 @@ final class SideBySide {
                 for (int t : threadCounts) {
                     String key = mesh + ", " + AccelBenchmark.threadsLabel(t);
                     Path kitOut = work.resolve("kit-" + t + ".png"), sfOut = work.resolve("sunflow-" + t + ".png");
-                    double kitMs = jar == null
-                            ? Double.NaN
-                            : wall(List.of(java(), "-jar", jar, "render", scene.toString(), "--threads",
-                                    String.valueOf(t), "--accel", accel, "--out", kitOut.toString()));
-                    double sfMs = wall(
-                            List.of(java(), "-cp", driverPath, SunflowDriver.class.getName(), meshes.get(mesh).toString(), "shadow",
-                                    String.valueOf(t), "1", String.valueOf(size), eye, target, light, sfOut.toString()));
-                    coldKit.computeIfAbsent(key, k -> new double[coldRuns])[round] = kitMs;
-                    coldSunflow.computeIfAbsent(key, k -> new double[coldRuns])[round] = sfMs;
-                    log.printf(Locale.ROOT, "  cold %-22s round %d: kit %7.0f ms, Sunflow %7.0f ms, ratio %.2f%n", key, round + 1, kitMs,
-                            sfMs,
-                            kitMs / sfMs);
+                    double[] kitMs = jar == null
+                            ? new double[] {Double.NaN, Double.NaN}
+                            : wall(List.of(java(), "-jar", jar, "render", scene.toString(), "--threads", String.valueOf(t), "--accel",
+                                    accel,
+                                    "--out", kitOut.toString()));
+                    double[] sfMs = wall(List.of(java(), "-cp", driverPath, SunflowDriver.class.getName(), meshes.get(mesh).toString(),
+                            "shadow", String.valueOf(t), "1", String.valueOf(size), eye, target, light, sfOut.toString()));
+                    coldKit.computeIfAbsent(key, k -> new double[coldRuns])[round] = kitMs[0];
+                    coldSunflow.computeIfAbsent(key, k -> new double[coldRuns])[round] = sfMs[0];
+                    coldKitCpu.computeIfAbsent(key, k -> new double[coldRuns])[round] = kitMs[1];
+                    coldSunflowCpu.computeIfAbsent(key, k -> new double[coldRuns])[round] = sfMs[1];
+                    log.printf(Locale.ROOT, "  cold %-22s round %d: kit %7.0f ms (CPU %7.0f), Sunflow %7.0f ms (CPU %7.0f), ratio %.2f "
+                            + "(CPU %.2f)%n", key, round + 1, kitMs[0], kitMs[1], sfMs[0], sfMs[1], kitMs[0] / sfMs[0], kitMs[1] / sfMs[1]);
                     log.flush();
                 }
             }
@@ -209,6 +217,10 @@ final class SideBySide {
                     w.threads()));
             rows.add(
                     new Row("side by side, warm: Sunflow, " + w.label(), perJvm(sunflowRuns.get(w)), triangles.get(w.mesh()), w.threads()));
+            rows.add(new Row("side by side, warm CPU: kit " + accel + ", " + w.label(), perJvm(kitCpu.get(w)), triangles.get(w.mesh()),
+                    w.threads()));
+            rows.add(new Row("side by side, warm CPU: Sunflow, " + w.label(), perJvm(sunflowCpu.get(w)), triangles.get(w.mesh()),
+                    w.threads()));
         }
         if (jar != null) {
             for (String key : coldKit.keySet()) {
@@ -219,51 +231,77 @@ final class SideBySide {
             }
         }
         Warm curve = new Warm("bunny", "shadow", 1);
-        return new Outcome(null, table(warms, kitRuns, sunflowRuns, kitCounts, triangles, coldKit, coldSunflow, jar),
+        return new Outcome(null, table(warms, kitRuns, sunflowRuns, kitCpu, sunflowCpu, kitCounts, triangles, coldKit, coldSunflow,
+                coldKitCpu, coldSunflowCpu, jar),
                 curve(curve, kitRuns, kitWhole, sunflowRuns), steadiness(curve, kitRuns), rows);
     }
 
-    /** The side-by-side table in Markdown. */
+    /** The side-by-side table in Markdown: wall times and CPU times, each system's median and the ratios' median and range. */
     private String table(List<Warm> warms, Map<Warm, List<double[]>> kitRuns, Map<Warm, List<double[]>> sunflowRuns,
-            Map<Warm, long[]> kitCounts, Map<String, Integer> triangles, Map<String, double[]> coldKit, Map<String, double[]> coldSunflow,
+            Map<Warm, List<double[]>> kitCpu, Map<Warm, List<double[]>> sunflowCpu, Map<Warm, long[]> kitCounts,
+            Map<String, Integer> triangles,
+            Map<String, double[]> coldKit, Map<String, double[]> coldSunflow, Map<String, double[]> coldKitCpu,
+            Map<String, double[]> coldSunflowCpu,
             String jar) {
         StringBuilder s = new StringBuilder();
-        s.append(String.format(Locale.ROOT, "**Side by side with Sunflow 0.07 (its kd-tree), measured in this run** (%s: `--accel %s`; "
-                + "%dx%d, one ray a pixel; each system in JVMs of its own, in turns; warm: the median of the last %d of %d renders in "
-                + "each of %d JVMs, the structure built; cold: %d whole processes each, wall time). Ratios of a round, then their median "
-                + "and range over the rounds; the targets: warm at least 1.5, cold at most 0.67.%n%n", "the kit", accel, size, size,
-                renders, warmups + renders, jvms, coldRuns));
-        s.append("| warm, structure built | triangles | kit ms | Sunflow ms | Sunflow's time / the kit's (range) | target 1.5 |\n"
-                + "|---|---:|---:|---:|---:|---|\n");
+        s.append(String.format(Locale.ROOT,
+                "**Side by side with Sunflow 0.07 (its kd-tree), measured in this run** (the kit: `--accel %s`; "
+                        + "%dx%d, one ray a pixel; each system in JVMs of its own, in turns; warm: the median of the last %d of %d renders in "
+                        + "each of %d JVMs, the structure built; cold: %d whole processes each). Each cell: the median over the rounds, and "
+                        + "the ratio's range. *CPU*: the process's CPU time in the render (all its threads; for cold, the whole process's, "
+                        + "user + system), which other work on the machine disturbs far less than wall time. The targets: warm at least "
+                        + "1.5, cold at most 0.67 (judged on wall time; in brackets on CPU time).%n%n",
+                accel, size, size, renders, warmups + renders,
+                jvms, coldRuns));
+        s.append("| warm, structure built | triangles | kit ms | Sunflow ms | Sunflow / kit (range) | kit CPU ms | Sunflow CPU ms "
+                + "| Sunflow / kit, CPU (range) | target 1.5 |\n|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
         for (Warm w : warms) {
-            double[] ratios = new double[jvms], kit = new double[jvms], sf = new double[jvms];
-            for (int i = 0; i < jvms; i++) {
-                kit[i] = median(tail(kitRuns.get(w).get(i), renders));
-                sf[i] = median(tail(sunflowRuns.get(w).get(i), renders));
-                ratios[i] = sf[i] / kit[i];
-            }
-            Timing r = Timing.of(ratios);
-            s.append(String.format(Locale.ROOT, "| %s | %,d | %.0f | %.0f | %.2f (%.2f to %.2f) | %s |%n", w.label(),
-                    triangles.get(w.mesh()),
-                    median(kit), median(sf), r.medianMillis(), r.minMillis(), r.maxMillis(),
-                    met(r.medianMillis() >= 1.5, r.medianMillis() / 1.5)));
+            double[] kit = perJvmMedians(kitRuns.get(w)), sf = perJvmMedians(sunflowRuns.get(w));
+            double[] kitC = perJvmMedians(kitCpu.get(w)), sfC = perJvmMedians(sunflowCpu.get(w));
+            Timing r = Timing.of(ratios(sf, kit)), c = Timing.of(ratios(sfC, kitC));
+            s.append(String.format(Locale.ROOT,
+                    "| %s | %,d | %.0f | %.0f | %.2f (%.2f to %.2f) | %.0f | %.0f | %.2f (%.2f to %.2f) | %s (%s) |%n",
+                    w.label(), triangles.get(w.mesh()), median(kit), median(sf), r.medianMillis(), r.minMillis(), r.maxMillis(),
+                    median(kitC),
+                    median(sfC), c.medianMillis(), c.minMillis(), c.maxMillis(), met(r.medianMillis() >= 1.5, r.medianMillis() / 1.5),
+                    met(c.medianMillis() >= 1.5, c.medianMillis() / 1.5)));
         }
-        s.append("\n| cold: read the OBJ, build, render once, write the PNG (diffuse, one light) | kit ms | Sunflow ms | the kit's time / "
-                + "Sunflow's (range) | target 0.67 |\n|---|---:|---:|---:|---|\n");
+        s.append("\n| cold: read the OBJ, build, render once, write the PNG (diffuse, one light) | kit ms | Sunflow ms | kit / Sunflow "
+                + "(range) | kit CPU ms | Sunflow CPU ms | kit / Sunflow, CPU (range) | target 0.67 |\n|---|---:|---:|---:|---:|---:|---:|---|\n");
         for (String key : coldKit.keySet()) {
-            double[] kit = coldKit.get(key), sf = coldSunflow.get(key), ratios = new double[kit.length];
-            for (int i = 0; i < kit.length; i++) ratios[i] = kit[i] / sf[i];
             if (jar == null) {
-                s.append("| ").append(key).append(" | not measured (the kit runs from classes, not its jar) | | | |\n");
+                s.append("| ").append(key).append(" | not measured (the kit runs from classes, not its jar) | | | | | | |\n");
                 continue;
             }
-            Timing r = Timing.of(ratios);
-            s.append(String.format(Locale.ROOT, "| %s | %.0f | %.0f | %.2f (%.2f to %.2f) | %s |%n", key, median(kit), median(sf),
-                    r.medianMillis(), r.minMillis(), r.maxMillis(), met(r.medianMillis() <= 0.67, 0.67 / r.medianMillis())));
+            double[] kit = coldKit.get(key), sf = coldSunflow.get(key), kitC = coldKitCpu.get(key), sfC = coldSunflowCpu.get(key);
+            Timing r = Timing.of(ratios(kit, sf));
+            String cpu = "not measured (no /usr/bin/time) | | |";
+            String cpuMet = "";
+            if (!Double.isNaN(kitC[0] + sfC[0])) {
+                Timing c = Timing.of(ratios(kitC, sfC));
+                cpu = String.format(Locale.ROOT, "%.0f | %.0f | %.2f (%.2f to %.2f)", median(kitC), median(sfC), c.medianMillis(),
+                        c.minMillis(),
+                        c.maxMillis());
+                cpuMet = " (" + met(c.medianMillis() <= 0.67, 0.67 / c.medianMillis()) + ")";
+            }
+            s.append(String.format(Locale.ROOT, "| %s | %.0f | %.0f | %.2f (%.2f to %.2f) | %s | %s%s |%n", key, median(kit), median(sf),
+                    r.medianMillis(), r.minMillis(), r.maxMillis(), cpu, met(r.medianMillis() <= 0.67, 0.67 / r.medianMillis()), cpuMet));
         }
         long[] c = kitCounts.get(new Warm("bunny", "shadow", 1));
         if (c != null) s.append(String.format(Locale.ROOT, "%nThe kit's bunny frame casts %,d shadow rays.%n", c[0]));
         return s.toString();
+    }
+
+    private double[] perJvmMedians(List<double[]> runs) {
+        double[] v = new double[runs.size()];
+        for (int i = 0; i < v.length; i++) v[i] = median(tail(runs.get(i), renders));
+        return v;
+    }
+
+    private static double[] ratios(double[] a, double[] b) {
+        double[] r = new double[a.length];
+        for (int i = 0; i < r.length; i++) r[i] = a[i] / b[i];
+        return r;
     }
 
     private static String met(boolean met, double fraction) {
@@ -333,14 +371,28 @@ final class SideBySide {
         return lines;
     }
 
-    /** A whole process's wall time in ms, from start to exit (its output discarded). */
-    private static double wall(List<String> command) throws IOException {
+    /**
+     * A whole process's wall time in ms, from start to exit (its output discarded), and its CPU time (user + system, by
+     * {@code /usr/bin/time} when there is one; else NaN).
+     */
+    private double[] wall(List<String> command) throws IOException {
+        Path cpuFile = work.resolve("cpu.txt");
+        Files.deleteIfExists(cpuFile);
+        boolean timed = Files.isExecutable(Path.of("/usr/bin/time"));
+        List<String> run = new ArrayList<>();
+        if (timed) run.addAll(List.of("/usr/bin/time", "-f", "%U %S", "-o", cpuFile.toString()));
+        run.addAll(command);
         long start = System.nanoTime();
-        Process p = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        Process p = new ProcessBuilder(run).redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
         int code = waitFor(p);
         double ms = (System.nanoTime() - start) / 1e6;
         if (code != 0) throw new IOException("exited with " + code + ": " + String.join(" ", command));
-        return ms;
+        double cpu = Double.NaN;
+        if (timed && Files.isRegularFile(cpuFile)) {
+            String[] t = Files.readString(cpuFile).trim().split("\\s+");
+            cpu = 1000 * (Double.parseDouble(t[t.length - 2]) + Double.parseDouble(t[t.length - 1]));
+        }
+        return new double[] {ms, cpu};
     }
 
     private static int waitFor(Process p) throws IOException {

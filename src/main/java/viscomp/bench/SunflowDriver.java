@@ -14,7 +14,9 @@ import java.lang.reflect.Proxy;
  *
  * <p>Arguments: {@code MESH.obj primary|shadow THREADS RENDERS SIZE EYE TARGET LIGHT [OUT.png]}, each point as
  * {@code x,y,z}. Prints one line per render: its wall time in milliseconds (the first includes reading the mesh and
- * building the trees, which Sunflow does in its first render). With OUT the last render is written there.
+ * building the trees, which Sunflow does in its first render) and the CPU milliseconds of the whole process in it (all
+ * threads: a figure that other work on a shared machine disturbs far less than wall time). With OUT the last render
+ * is written there.
  */
 public final class SunflowDriver {
     private SunflowDriver() {}
@@ -70,14 +72,15 @@ public final class SunflowDriver {
         Class<?> displayClass = Class.forName("org.sunflow.core.Display");
         Object discard = Proxy.newProxyInstance(displayClass.getClassLoader(), new Class<?>[] {displayClass}, (proxy, method, a) -> null);
         Method render = apiClass.getMethod("render", String.class, displayClass);
+        var cpu = (com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory.getOperatingSystemMXBean();
         for (int i = 0; i < renders; i++) {
             boolean last = i == renders - 1;
             Object display = last && out != null
                     ? Class.forName("org.sunflow.core.display.FileDisplay").getConstructor(String.class).newInstance(out)
                     : discard;
-            long start = System.nanoTime();
+            long start = System.nanoTime(), cpuStart = cpu.getProcessCpuTime();
             render.invoke(api.target, options, display);
-            System.out.println((System.nanoTime() - start) / 1e6);
+            System.out.println((System.nanoTime() - start) / 1e6 + " " + (cpu.getProcessCpuTime() - cpuStart) / 1e6);
         }
     }
 
