@@ -326,7 +326,7 @@ final class SideBySide {
         double[] kit = medians(kitRuns.get(w)), whole = medians(kitWhole.get(w)), sf = medians(sunflowRuns.get(w));
         double[] n = new double[kit.length];
         for (int i = 0; i < n.length; i++) n[i] = i + 1;
-        XYChart chart = LineCharts.chart("accel: time per render in a fresh JVM (" + w.label() + ")", "render number in the JVM",
+        XYChart chart = LineCharts.chart("accel: time per render in a fresh JVM", "render number in the JVM (" + w.label() + ")",
                 "ms per render (median of " + jvms + " JVMs)", false, true);
         LineCharts.line(chart, "kit (" + accel + "): build + render", n, whole, 0, false);
         LineCharts.line(chart, "kit (" + accel + "): render alone", n, kit, 0, true);
