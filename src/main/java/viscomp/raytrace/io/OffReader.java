@@ -1,7 +1,5 @@
 package viscomp.raytrace.io;
 
-import java.nio.charset.StandardCharsets;
-import java.util.ArrayList;
 import java.util.List;
 
 import viscomp.BadInputException;
@@ -15,7 +13,7 @@ final class OffReader {
     private OffReader() {}
 
     static MeshData read(String file, byte[] bytes) {
-        String[] lines = new String(bytes, StandardCharsets.UTF_8).split("\r?\n", -1);
+        String[] lines = MeshReaders.lines(bytes);
         int li = 0;
         // The header keyword, optionally followed by the counts on the same line.
         String[] t = null;
@@ -44,8 +42,20 @@ final class OffReader {
         if (vertices < 0 || faces < 0) throw new BadInputException(file, countsLine, "counts must not be negative");
         double[] positions = new double[3 * vertices];
         int v = 0;
+        LineScanner scan = new LineScanner();
         while (v < vertices) {
             if (li >= lines.length) throw new BadInputException(file, li, "the file ends after " + v + " of " + vertices + " vertices");
+            // The common line (three plain numbers) in place; anything else, errors included, the general way.
+            scan.reset(lines[li]);
+            double x = scan.number(), y = scan.number(), z = scan.number();
+            if (!Double.isNaN(x + y + z)) {
+                positions[3 * v] = x;
+                positions[3 * v + 1] = y;
+                positions[3 * v + 2] = z;
+                li++;
+                v++;
+                continue;
+            }
             String[] p = MeshReaders.tokens(lines[li]);
             li++;
             if (p.length == 0) continue;
@@ -53,14 +63,29 @@ final class OffReader {
             for (int k = 0; k < 3; k++) positions[3 * v + k] = MeshReaders.number(p[k], file, li, "vertex " + v + " " + "xyz".charAt(k));
             v++;
         }
-        List<Integer> tris = new ArrayList<>();
+        ObjReader.IntList tris = new ObjReader.IntList();
         int f = 0;
         while (f < faces) {
             if (li >= lines.length) throw new BadInputException(file, li, "the file ends after " + f + " of " + faces + " faces");
+            int n = scan.reset(lines[li]).integer();
+            if (n >= 3 && n <= lines[li].length() / 2) { // each index takes at least two characters
+                int[] face = new int[n];
+                boolean plain = true;
+                for (int k = 0; k < n && plain; k++) {
+                    face[k] = scan.integer();
+                    plain = face[k] >= 0 && face[k] < vertices;
+                }
+                if (plain) {
+                    fan(face, tris);
+                    li++;
+                    f++;
+                    continue;
+                }
+            }
             String[] p = MeshReaders.tokens(lines[li]);
             li++;
             if (p.length == 0) continue;
-            int n = MeshReaders.integer(p[0], file, li, "corner count");
+            n = MeshReaders.integer(p[0], file, li, "corner count");
             if (n < 3) throw new BadInputException(file, li, "a face needs at least 3 corners, found " + n);
             if (p.length < n + 1) throw new BadInputException(file, li, "the face lists " + (p.length - 1) + " indices, expected " + n);
             int[] face = new int[n];
@@ -70,14 +95,19 @@ final class OffReader {
                     throw new BadInputException(file, li, "vertex index " + face[k] + " is out of range 0.." + (vertices - 1));
                 }
             }
-            for (int k = 1; k + 1 < n; k++) {
-                tris.add(face[0]);
-                tris.add(face[k]);
-                tris.add(face[k + 1]);
-            }
+            fan(face, tris);
             f++;
         }
         return new MeshData(file, positions, null, null,
-                List.of(new MeshData.Part(null, tris.stream().mapToInt(Integer::intValue).toArray())));
+                List.of(new MeshData.Part(null, tris.toArray())));
+    }
+
+    /** A polygon's triangles: a fan from its first corner. */
+    private static void fan(int[] face, ObjReader.IntList tris) {
+        for (int k = 1; k + 1 < face.length; k++) {
+            tris.add(face[0]);
+            tris.add(face[k]);
+            tris.add(face[k + 1]);
+        }
     }
 }
