@@ -30,6 +30,10 @@
     <viscomp.surefire.quiet>true</viscomp.surefire.quiet>
     <viscomp.verbose>false</viscomp.verbose>
     <viscomp.enforcePluginVersions.skip>true</viscomp.enforcePluginVersions.skip>
+    <!-- The autograder (run_autograder) sets these: a fresh test JVM per test class when a run must resume after
+         student code ended its JVM (System.exit), and the limit of one test JVM's life. -->
+    <viscomp.reuseForks>true</viscomp.reuseForks>
+    <viscomp.forkTimeout>1500</viscomp.forkTimeout>
   </properties>
 
   <dependencyManagement>
@@ -86,6 +90,12 @@
       <groupId>com.j2html</groupId>
       <artifactId>j2html</artifactId>
       <version>1.6.0</version>
+    </dependency>
+    <!-- The autograder's zip (viscomp.grading.AutograderBundle): entries with Unix modes, so run_autograder stays executable. -->
+    <dependency>
+      <groupId>org.apache.commons</groupId>
+      <artifactId>commons-compress</artifactId>
+      <version>1.28.0</version>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -251,9 +261,9 @@
         <configuration>
           <!-- One JVM for the whole run, so GL tests share the display and contexts are made once per class. -->
           <forkCount>1</forkCount>
-          <reuseForks>true</reuseForks>
+          <reuseForks>${viscomp.reuseForks}</reuseForks>
           <!-- The limit for the whole run: runaway student code cannot hold the grader forever. -->
-          <forkedProcessTimeoutInSeconds>1500</forkedProcessTimeoutInSeconds>
+          <forkedProcessTimeoutInSeconds>${viscomp.forkTimeout}</forkedProcessTimeoutInSeconds>
           <trimStackTrace>true</trimStackTrace>
           <!-- Failures do not stop the build here: the grading execution below prints the score after Surefire's
                summary, as the last lines, and then fails the build if a test failed, none ran, or the run broke off. -->

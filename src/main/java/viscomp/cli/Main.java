@@ -25,6 +25,7 @@ import viscomp.Stubs;
         CompareCommand.class,
         BenchCommand.class,
         SkeletonCommand.class,
+        AutograderCommand.class,
 })
 public final class Main implements java.util.concurrent.Callable<Integer> {
     public static final int OK = 0;
