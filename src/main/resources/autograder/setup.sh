@@ -21,8 +21,8 @@ if [ "${AUTOGRADER_SKIP_APT:-0}" != 1 ]; then
   apt-get install -y -q --no-install-recommends openjdk-17-jdk-headless maven xvfb xauth libgl1-mesa-dri libglx-mesa0 \
     libgl1 libegl1 libgles2 libxrender1 libxtst6 libxi6 libxxf86vm1 ca-certificates procps util-linux
 fi
-java -version 2>&1 | head -1
-mvn -v 2>&1 | head -1
+java -version 2>&1 | sed -n 1p
+mvn -v 2>&1 | sed -n 1p
 
 if ! id "$USER_NAME" >/dev/null 2>&1; then
   log "the unprivileged user $USER_NAME"

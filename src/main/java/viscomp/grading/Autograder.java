@@ -81,7 +81,10 @@ public final class Autograder {
             case "check" -> {
                 List<String> problems = check(GradescopeResults.read(path(o, "--results")),
                         AutograderScore.ofLabs(AutograderScore.readCatalog(path(o, "--catalog")), labs(o)),
-                        o.containsKey("--expect-full") ? Set.copyOf(Arrays.asList(o.get("--expect-full").get(0).split(","))) : Set.of());
+                        o.containsKey("--expect-full") ? Set.copyOf(Arrays.asList(o.get("--expect-full").get(0).split(","))) : Set.of(),
+                        o.containsKey("--allow-not-run")
+                                ? Set.copyOf(Arrays.asList(o.get("--allow-not-run").get(0).split(",")))
+                                : Set.of());
                 for (String p : problems) System.err.println("autograder check: " + p);
                 if (!problems.isEmpty()) System.exit(1);
             }
@@ -91,9 +94,11 @@ public final class Autograder {
 
     /**
      * CI's and setup's verdict on a results.json: every graded test of the labs is in it, the labs in {@code full} ("all" for
-     * every lab) have all their points and every other lab has none; prints each lab's points.
+     * every lab) have all their points and every other lab has none, and every test ran (reported by Surefire) unless its lab
+     * is in {@code notRunAllowed}; prints each lab's points.
      */
-    static List<String> check(GradescopeResults results, List<PointsTable.GradedTest> catalog, Set<String> full) {
+    static List<String> check(GradescopeResults results, List<PointsTable.GradedTest> catalog, Set<String> full,
+            Set<String> notRunAllowed) {
         List<String> problems = new ArrayList<>();
         Map<String, GradescopeResults.Test> byName = new HashMap<>();
         for (GradescopeResults.Test t : results.tests()) byName.put(t.name(), t);
@@ -103,6 +108,9 @@ public final class Autograder {
             if (r == null) {
                 problems.add("not in results.json: " + AutograderScore.name(t));
                 continue;
+            }
+            if (r.extraData() != null && "not-run".equals(r.extraData().outcome()) && !notRunAllowed.contains(t.lab())) {
+                problems.add("did not run (no Surefire report): " + r.name());
             }
             double[] l = labs.computeIfAbsent(t.lab(), k -> new double[2]);
             l[0] += r.score();

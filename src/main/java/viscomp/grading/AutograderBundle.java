@@ -76,6 +76,7 @@ public final class AutograderBundle {
         try {
             Files.createDirectories(out);
             tmp = Files.createTempDirectory(out, ".autograder.");
+            Files.setPosixFilePermissions(tmp, PosixFilePermissions.fromString("rwxr-xr-x"));
             SkeletonMaker.make(new SkeletonMaker.Options(project, tmp.resolve(PROJECT), true, List.of()));
             Files.writeString(tmp.resolve(MANIFEST), String.join("\n", manifest) + "\n", StandardCharsets.UTF_8);
             for (String script : SCRIPTS) {

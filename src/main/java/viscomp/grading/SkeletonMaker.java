@@ -240,7 +240,7 @@ public final class SkeletonMaker {
         for (String f : files) {
             Path p = project.resolve(f).normalize();
             String first = f.contains("/") ? f.substring(0, f.indexOf('/')) : f;
-            if (NEVER_COPIED.contains(first) || p.startsWith(exclude) || !Files.isRegularFile(p)) continue;
+            if (NEVER_COPIED.contains(first) || (exclude != null && p.startsWith(exclude)) || !Files.isRegularFile(p)) continue;
             kept.add(f);
         }
         return new ArrayList<>(kept);

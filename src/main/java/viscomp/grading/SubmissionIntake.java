@@ -52,14 +52,28 @@ public final class SubmissionIntake {
                 s.append("  ").append(t.submitted()).append(t.submitted().equals(t.file()) ? "" : "  ->  " + t.file()).append('\n');
             }
             if (!ignored.isEmpty()) {
-                s.append("Ignored (").append(ignored.size()).append("):\n");
-                for (Ignored i : ignored.subList(0, Math.min(ignored.size(), 60))) {
-                    s.append("  ").append(i.submitted()).append(": ").append(i.why()).append('\n');
+                s.append("Ignored (").append(ignored.size()).append(" files; only the files above count):\n");
+                // Grouped by reason ("a test", "the build", ...), a few names each, so a whole project's upload stays readable.
+                Map<String, List<Ignored>> byReason = new LinkedHashMap<>();
+                for (Ignored i : ignored) byReason.computeIfAbsent(reason(i.why()), k -> new ArrayList<>()).add(i);
+                for (Map.Entry<String, List<Ignored>> r : byReason.entrySet()) {
+                    List<Ignored> files = r.getValue();
+                    boolean sameWords = files.stream().allMatch(i -> i.why().equals(r.getKey()));
+                    s.append("  ").append(r.getKey()).append(sameWords ? "" : " (" + files.size() + ")").append(":\n");
+                    for (Ignored i : files.subList(0, Math.min(files.size(), 8))) {
+                        s.append("    ").append(i.submitted()).append(sameWords ? "" : i.why().substring(r.getKey().length())).append('\n');
+                    }
+                    if (files.size() > 8) s.append("    ... and ").append(files.size() - 8).append(" more\n");
                 }
-                if (ignored.size() > 60) s.append("  ... and ").append(ignored.size() - 60).append(" more\n");
             }
             return s.toString();
         }
+    }
+
+    /** The words of a reason before its colon: what the files it groups have in common. */
+    private static String reason(String why) {
+        int colon = why.indexOf(": ");
+        return colon < 0 ? why : why.substring(0, colon);
     }
 
     private static final Pattern PACKAGE = Pattern.compile("(?m)^\\s*package\\s+([\\w.]+)\\s*;");
