@@ -23,8 +23,9 @@ import com.fasterxml.jackson.annotation.JsonProperty;
 /**
  * The autograder's first step: from what a student uploaded, only the files a student may change (the bundle's manifest,
  * {@link AutograderBundle#studentFiles}), copied over the pristine project. A submission may be the project folder (at the
- * top or inside one folder), its {@code src/}, or the files alone: a file is the manifest's entry whose path its own path
- * ends with, or, for a file alone, whose name it has (a Java file alone by its {@code package} line). Everything else is
+ * top or inside folders), its {@code src/}, or the files alone: a file is the manifest's entry whose path its own path ends
+ * with; else a Java file's {@code package} line says; else the entry that shares the most of its path's last parts (its name
+ * at least), if only one does. Everything else is
  * ignored with the reason, and the results page lists both. Symbolic links and files over {@value #MAX_BYTES} bytes are
  * never taken.
  */
@@ -70,6 +71,14 @@ public final class SubmissionIntake {
         }
     }
 
+    /** How many of the two paths' last components are the same (1: the file name only). */
+    static int sharedTail(String a, String b) {
+        String[] x = a.split("/"), y = b.split("/");
+        int n = 0;
+        while (n < x.length && n < y.length && x[x.length - 1 - n].equals(y[y.length - 1 - n])) n++;
+        return n;
+    }
+
     /** The words of a reason before its colon: what the files it groups have in common. */
     private static String reason(String why) {
         int colon = why.indexOf(": ");
@@ -103,9 +112,15 @@ public final class SubmissionIntake {
                 continue;
             }
             List<String> exact = new ArrayList<>(), byName = new ArrayList<>();
+            int best = 0;
             for (String m : manifest) {
                 if (r.equals(m) || r.endsWith("/" + m)) exact.add(m);
-                else if (m.endsWith("/" + r)) byName.add(m);
+                int shared = sharedTail(r, m);
+                if (shared > best) byName.clear();
+                if (shared >= Math.max(best, 1)) {
+                    best = shared;
+                    byName.add(m);
+                }
             }
             String javaPath = r.endsWith(".java") ? javaPath(source, r) : null;
             if (exact.isEmpty() && javaPath != null && manifest.contains(javaPath)) exact.add(javaPath);
@@ -123,8 +138,9 @@ public final class SubmissionIntake {
         for (String m : manifest) {
             List<String[]> copies = byFile.get(m);
             if (copies == null) continue;
-            // The copy that sits at the file's full path wins over a loose one with its name; then the first by path.
-            String[] chosen = copies.stream().filter(c -> c[1].equals("path")).findFirst().orElse(copies.get(0));
+            // A copy at the file's full path wins over one found by its name, and of those the one nearest the top.
+            String[] chosen = copies.stream().min(java.util.Comparator.<String[], Boolean>comparing(c -> !c[1].equals("path"))
+                    .thenComparing(c -> c[0].split("/").length).thenComparing(c -> c[0])).orElseThrow();
             taken.add(new Taken(chosen[0], m));
             for (String[] c : copies) if (c != chosen) ignored.add(new Ignored(c[0], "another copy of " + m + " was taken: " + chosen[0]));
             if (project != null) {
