@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Gradescope runs this once, as root, on its Ubuntu 22.04 base image, with the bundle unpacked in /autograder/source
-# (docs/instructor/autograder.md). It installs JDK 17, Maven, Xvfb and Mesa from Ubuntu's packages, creates the
+# (docs/instructor/autograder.md). It installs JDK 17, Xvfb and Mesa from Ubuntu's packages and Maven 3.9 with the
+# project's Maven Wrapper (Ubuntu 22.04's own Maven is 3.6.3, older than the 3.8.7 the pom requires), creates the
 # unprivileged user the students' code runs as, fetches every Maven artifact the grading needs into a repository the
 # grading reads offline ($AUTOGRADER_ROOT/m2), builds the grader's own jar and the catalog of graded tests from the
 # pristine project, and proves the whole thing by grading the untouched skeleton offline (it must score 0, every graded
@@ -18,11 +19,10 @@ if [ "${AUTOGRADER_SKIP_APT:-0}" != 1 ]; then
   log "apt: JDK 17, Maven, Xvfb, Mesa"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -q
-  apt-get install -y -q --no-install-recommends openjdk-17-jdk-headless maven xvfb xauth libgl1-mesa-dri libglx-mesa0 \
-    libgl1 libegl1 libgles2 libxrender1 libxtst6 libxi6 libxxf86vm1 ca-certificates procps util-linux
+  apt-get install -y -q --no-install-recommends openjdk-17-jdk-headless xvfb xauth libgl1-mesa-dri libglx-mesa0 \
+    libgl1 libegl1 libgles2 libxrender1 libxtst6 libxi6 libxxf86vm1 ca-certificates curl unzip procps util-linux
 fi
 java -version 2>&1 | sed -n 1p
-mvn -v 2>&1 | sed -n 1p
 
 if ! id "$USER_NAME" >/dev/null 2>&1; then
   log "the unprivileged user $USER_NAME"
@@ -41,7 +41,20 @@ if [ -n "${AUTOGRADER_M2_SEED:-}" ]; then
   log "seeding $M2 from $AUTOGRADER_M2_SEED (hard links)"
   cp -al "$AUTOGRADER_M2_SEED"/. "$M2"/ 2>/dev/null || cp -a "$AUTOGRADER_M2_SEED"/. "$M2"/
 fi
-MVN=(mvn -B -ntp -Dmaven.repo.local="$M2")
+# Maven: AUTOGRADER_MVN (a rehearsal on a machine with Maven 3.8.7 or newer), else the project's wrapper's Maven,
+# downloaded once into $ROOT/maven-home; run_autograder reads its path from source/maven-command.
+if [ -n "${AUTOGRADER_MVN:-}" ]; then
+  mvn_command=$AUTOGRADER_MVN
+else
+  log "Maven: the wrapper's Maven into $ROOT/maven-home"
+  MAVEN_USER_HOME=$ROOT/maven-home bash "$SOURCE/project/mvnw" -q -v >/dev/null
+  mvn_command=$(find "$ROOT/maven-home/wrapper/dists" -path '*/bin/mvn' -type f | sort | tail -1)
+  chmod -R a+rX "$ROOT/maven-home"
+fi
+[ -n "$mvn_command" ] || { echo "setup: FAILED: no Maven" >&2; exit 1; }
+echo "$mvn_command" > "$SOURCE/maven-command"
+"$mvn_command" -v 2>&1 | sed -n 1p
+MVN=("$mvn_command" -B -ntp -Dmaven.repo.local="$M2")
 
 build=$(mktemp -d "$ROOT/setup-build.XXXXXX")
 trap 'rm -rf "$build"' EXIT
