@@ -65,7 +65,7 @@ log "Maven: dependencies and plugins (online)"
 # go-offline misses what plugins resolve when they run (Surefire's JUnit Platform provider, exec's and shade's own
 # dependencies): run each goal the grading uses once, online, so that they are fetched too.
 "${MVN[@]}" -q package -DskipTests
-"${MVN[@]}" -q surefire:test -Dtest=PointsTableTest -Dsurefire.failIfNoSpecifiedTests=false
+"${MVN[@]}" -q surefire:test -Dtest=KebabCaseTest
 "${MVN[@]}" -q exec:java -Dexec.classpathScope=test -Dexec.mainClass=viscomp.grading.junit.CatalogExport -Dexec.args="$SOURCE/catalog.json"
 cp target/viscomp-labs.jar "$SOURCE/grader.jar"
 chmod -R a+rX "$M2"
