@@ -72,7 +72,9 @@ chmod -R a+rX "$M2"
 find "$M2" -type d -exec chmod 755 {} +
 cd /
 
-# The proof: the untouched skeleton graded exactly as a submission is, offline.
+# The proof: the untouched skeleton graded exactly as a submission is, offline (AUTOGRADER_SETUP_PROOF=0 skips it: a
+# developer's rehearsal of one case only; never on Gradescope).
+if [ "${AUTOGRADER_SETUP_PROOF:-1}" = 0 ]; then log "done (no proof)"; exit 0; fi
 log "the proof: grading the untouched skeleton offline"
 proof=$(mktemp -d "$ROOT/setup-proof.XXXXXX")
 mkdir -p "$proof/submission" "$proof/results"
