@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Gradescope runs this once, as root, on its Ubuntu 22.04 base image, with the bundle unpacked in /autograder/source
-# (docs/instructor/autograder.md). It installs JDK 17, Xvfb and Mesa from Ubuntu's packages and Maven 3.9 with the
+# (docs/instructor/autograder.md). It installs JDK 17 (not -headless: JOGL needs AWT's X11 library), Xvfb and Mesa from Ubuntu's packages and Maven 3.9 with the
 # project's Maven Wrapper (Ubuntu 22.04's own Maven is 3.6.3, older than the 3.8.7 the pom requires), creates the
 # unprivileged user the students' code runs as, fetches every Maven artifact the grading needs into a repository the
 # grading reads offline ($AUTOGRADER_ROOT/m2), builds the grader's own jar and the catalog of graded tests from the
@@ -19,7 +19,7 @@ if [ "${AUTOGRADER_SKIP_APT:-0}" != 1 ]; then
   log "apt: JDK 17, Maven, Xvfb, Mesa"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -q
-  apt-get install -y -q --no-install-recommends openjdk-17-jdk-headless xvfb xauth libgl1-mesa-dri libglx-mesa0 \
+  apt-get install -y -q --no-install-recommends openjdk-17-jdk xvfb xauth libgl1-mesa-dri libglx-mesa0 \
     libgl1 libegl1 libgles2 libxrender1 libxtst6 libxi6 libxxf86vm1 ca-certificates curl unzip procps util-linux
 fi
 java -version 2>&1 | sed -n 1p
