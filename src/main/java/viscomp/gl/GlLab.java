@@ -3,6 +3,8 @@ package viscomp.gl;
 import com.jogamp.opengl.GL3;
 
 import java.io.File;
+import java.math.BigDecimal;
+import java.math.MathContext;
 import java.util.List;
 import java.util.Objects;
 import java.util.function.Consumer;
@@ -61,6 +63,20 @@ public abstract class GlLab<M extends Enum<M> & LabMode> {
     /** Keys of the lab's own, beside the common ones. */
     public List<LabKey> keys() {
         return List.of();
+    }
+
+    /**
+     * The values this frame was drawn with that the lecture talks about (what the mode set and the keys changed
+     * since), for the demo's caption and title, e.g. "bias 0.04", "PCF on". Called on the GL thread after a frame.
+     */
+    public List<String> liveParameters() {
+        return List.of();
+    }
+
+    /** A number as the caption shows it: three significant digits, no trailing zeros (0.02, 12, 0.00533). */
+    protected static String decimal(double value) {
+        if (value == 0) return "0";
+        return new BigDecimal(value).round(new MathContext(3)).stripTrailingZeros().toPlainString();
     }
 
     // ---- the lifecycle a lab supplies -------------------------------------------------------------

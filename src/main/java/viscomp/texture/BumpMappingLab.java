@@ -8,6 +8,7 @@ import com.jogamp.opengl.GL3;
 import java.io.File;
 import java.util.List;
 
+import viscomp.KebabCase;
 import viscomp.gl.Frame;
 import viscomp.gl.GlLab;
 import viscomp.gl.LabKey;
@@ -99,6 +100,11 @@ public final class BumpMappingLab extends GlLab<BumpMappingLab.Mode> {
                 new LabKey('w', "handedness: use the tangent's w, or ignore it (the pitfall)", () -> tell(() -> setHandedness(
                         handedness() == Handedness.FROM_TANGENT_W ? Handedness.IGNORED : Handedness.FROM_TANGENT_W))),
                 new LabKey('l', "move the light (45 degrees about the view axis)", this::turnLight));
+    }
+
+    @Override
+    public List<String> liveParameters() {
+        return List.of("bump scale " + decimal(bumpScale), "handedness " + KebabCase.of(handedness().name()));
     }
 
     /** Runs a key's change and prints the values it leads to, so the demo's audience knows the numbers. */

@@ -92,6 +92,11 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
                 }));
     }
 
+    @Override
+    public List<String> liveParameters() {
+        return List.of("height scale " + decimal(heightScale));
+    }
+
     private void tell(float scale) {
         setHeightScale(scale);
         System.out.println(name() + ": height scale " + scale + " (the unit sphere's radius is 1)");

@@ -104,6 +104,11 @@ public final class LightMapLab extends GlLab<LightMapLab.Mode> {
                 () -> setLampOn(!lampOn)));
     }
 
+    @Override
+    public List<String> liveParameters() {
+        return List.of("blue lamp " + (lampOn ? "on" : "off"), "light map " + lightMapWidth + " luxels wide");
+    }
+
     /** Switches the lamp: an input of the light map changes, so the light map and the cached product are made again. */
     public void setLampOn(boolean on) {
         if (on != lampOn) lightMapStale = true;

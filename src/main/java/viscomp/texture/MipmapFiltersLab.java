@@ -16,6 +16,7 @@ import viscomp.gl.Frame;
 import viscomp.gl.GlLab;
 import viscomp.gl.LabKey;
 import viscomp.gl.LabMode;
+import viscomp.gl.PausableClock;
 import viscomp.gl.Shaders;
 import viscomp.gl.VertexArray;
 import viscomp.sampling.MagFilter;
@@ -128,7 +129,7 @@ public final class MipmapFiltersLab extends GlLab<MipmapFiltersLab.Mode> {
     private Mode filtersInTexture;
     private Mode filtersInFalseColour;
     private VertexArray ground;
-    private boolean sliding = true;
+    private final PausableClock slideClock = new PausableClock(); // M stops the camera where it is
 
     public MipmapFiltersLab() {
         super("mipmap-filters", Mode.class,
@@ -140,7 +141,16 @@ public final class MipmapFiltersLab extends GlLab<MipmapFiltersLab.Mode> {
     @Override
     public List<LabKey> keys() {
         return List.of(new LabKey('m', "stop or start the camera sliding forward (aliasing shimmers when it moves)",
-                () -> sliding = !sliding));
+                slideClock::toggle));
+    }
+
+    @Override
+    public List<String> liveParameters() {
+        Mode m = mode();
+        float anisotropy = Math.min(m.anisotropy, maxAnisotropy);
+        return List.of("min GL_" + m.min + " \u00b7 mag GL_" + m.mag,
+                "anisotropy " + decimal(anisotropy) + (anisotropy < m.anisotropy ? " (the driver's maximum)" : ""),
+                m.view == View.HORIZON ? "camera " + (slideClock.running() ? "sliding (M stops)" : "stopped (M starts)") : "close-up");
     }
 
     @Override
@@ -261,7 +271,7 @@ public final class MipmapFiltersLab extends GlLab<MipmapFiltersLab.Mode> {
             filtersInTexture = mode;
         }
 
-        float slide = sliding ? (float) (SLIDE_SPEED * frame.timeSeconds()) : 0;
+        float slide = (float) (SLIDE_SPEED * slideClock.at(frame.timeSeconds()));
         float[] m = new float[16];
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "ModelView"), 1, false, view(mode.view).get(m), 0);
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "Projection"), 1, false,

@@ -147,6 +147,13 @@ public final class ShadowMapLab extends GlLab<ShadowMapLab.Mode> {
                 new LabKey('g', "move the geometry (raise the sphere, from 0.8 to 2.3 and round)", this::raiseSphere));
     }
 
+    @Override
+    public List<String> liveParameters() {
+        Settings s = settings();
+        return List.of("shadow map " + s.resolution() + " x " + s.resolution(), "bias " + decimal(s.bias()),
+                "PCF " + (s.pcf() ? "on" : "off"));
+    }
+
     /** Runs a key's change and prints the settings it leads to, so the demo's audience knows the numbers. */
     private void tell(Runnable change) {
         change.run();

@@ -80,6 +80,12 @@ public final class SupersamplingLab extends GlLab<SupersamplingLab.Mode> {
                 () -> zoomIndex = (zoomIndex + 1) % ZOOMS.length));
     }
 
+    @Override
+    public List<String> liveParameters() {
+        int samples = Math.min(mode().msaaSamples, maxSamples);
+        return List.of("k = " + mode().k, "MSAA " + (samples < 2 ? "off" : samples + "x"), "zoom " + ZOOMS[zoomIndex] + "x");
+    }
+
     /** Each pixel of the picture drawn as a zoom x zoom square (1, 2, 4 or 8); snapshots use 1. */
     public void setZoom(int zoom) {
         for (int i = 0; i < ZOOMS.length; i++) {

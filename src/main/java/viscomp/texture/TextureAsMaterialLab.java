@@ -15,6 +15,7 @@ import viscomp.gl.Frame;
 import viscomp.gl.GlLab;
 import viscomp.gl.LabKey;
 import viscomp.gl.LabMode;
+import viscomp.gl.PausableClock;
 import viscomp.gl.Shaders;
 import viscomp.gl.VertexArray;
 
@@ -72,7 +73,7 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
     private int program;
     private int texture;
     private VertexArray panel;
-    private boolean lightMoving = true;
+    private final PausableClock lightClock = new PausableClock(); // L stops the light where it is
 
     public TextureAsMaterialLab() {
         super("texture-as-material", Mode.class,
@@ -82,7 +83,12 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
 
     @Override
     public List<LabKey> keys() {
-        return List.of(new LabKey('l', "stop or start the light circling the panel", () -> lightMoving = !lightMoving));
+        return List.of(new LabKey('l', "stop or start the light circling the panel", lightClock::toggle));
+    }
+
+    @Override
+    public List<String> liveParameters() {
+        return List.of("light " + (lightClock.running() ? "circling (L stops)" : "stopped (L starts)"));
     }
 
     @Override
@@ -139,7 +145,7 @@ public final class TextureAsMaterialLab extends GlLab<TextureAsMaterialLab.Mode>
         Matrix4f view = new Matrix4f().setToLookAt(new Vec3f(0, 0, 3.4f), new Vec3f(0, -0.1f, 0), new Vec3f(0, 1, 0), tmp);
         Matrix4f model = new Matrix4f().setToRotationAxis((float) Math.toRadians(-55), 1, 0, 0); // top tilted away
         Matrix4f modelView = new Matrix4f(view).mul(model);
-        float angle = (float) Math.toRadians(40 + (lightMoving ? 45 * frame.timeSeconds() : 0));
+        float angle = (float) Math.toRadians(40 + 45 * lightClock.at(frame.timeSeconds()));
         Vec4f light = view.mulVec4f(new Vec4f(LIGHT_RADIUS * (float) Math.cos(angle), LIGHT_HEIGHT,
                 LIGHT_RADIUS * (float) Math.sin(angle), 1), new Vec4f());
 

@@ -6,6 +6,7 @@ import com.jogamp.math.Matrix4f;
 import com.jogamp.opengl.GL3;
 
 import java.io.File;
+import java.util.List;
 import java.nio.FloatBuffer;
 
 import viscomp.gl.Counters;
@@ -57,6 +58,11 @@ public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
         super("texture-object", Mode.class,
                 "OpenGL core functions: glGenTextures, glBindTexture, glTexImage2D, glTexParameteri");
         acceptTextureFile(file -> textureFile = TextureFiles.requireReadable(file));
+    }
+
+    @Override
+    public List<String> liveParameters() {
+        return List.of("image " + texWidth + " x " + texHeight + " texels");
     }
 
     /** Chooses the row order Step 0 produces (ImageIO's top-first, or OpenGL's bottom-first). */

@@ -53,6 +53,7 @@ public final class TextureShadingLab extends GlLab<TextureShadingLab.Mode> {
             {0.2f, 0.9f, 1.0f, 1}, // cyan
             {1.0f, 1.0f, 1.0f, 1}, // white
     };
+    private static final String[] CONSTANT_COLOUR_NAMES = {"yellow", "cyan", "white"};
 
     /** The pixel colour Cf at the corners bottom-left, bottom-right, top-right, top-left (RGB): as in Lab 1. */
     public static final float[] CORNER_COLOURS = TexturedQuadLab.CORNER_COLOURS.clone();
@@ -74,6 +75,11 @@ public final class TextureShadingLab extends GlLab<TextureShadingLab.Mode> {
     public List<LabKey> keys() {
         return List.of(new LabKey('c', "next constant colour Cc of GL_BLEND (yellow, cyan, white)",
                 () -> constantColour = (constantColour + 1) % CONSTANT_COLOURS.length));
+    }
+
+    @Override
+    public List<String> liveParameters() {
+        return List.of("GL_BLEND's Cc " + CONSTANT_COLOUR_NAMES[constantColour]);
     }
 
     /** The constant colour Cc now in use (RGBA). */

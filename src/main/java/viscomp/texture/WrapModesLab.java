@@ -82,9 +82,12 @@ public final class WrapModesLab extends GlLab<WrapModesLab.Mode> {
     }
 
     /** Draws the lines s = 0, 1 and t = 0, 1 over the texture (on by default; tests comparing texels turn it off). */
-    public void setShowUnitSquare(boolean show) {
-        showUnitSquare = show;
+    @Override
+    public List<String> liveParameters() {
+        return List.of("unit square lines " + (showUnitSquare ? "shown (U hides)" : "hidden (U shows)"));
     }
+
+    public void setShowUnitSquare(boolean show) { showUnitSquare = show; }
 
     @Override
     protected void initProgram(GL3 gl) {
