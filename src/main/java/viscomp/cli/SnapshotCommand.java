@@ -3,7 +3,9 @@ package viscomp.cli;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.List;
 import java.util.concurrent.Callable;
+import java.util.stream.Collectors;
 
 import javax.imageio.ImageIO;
 
@@ -15,11 +17,12 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 import viscomp.AtomicFiles;
+import viscomp.BadInputException;
+import viscomp.gl.Caption;
 import viscomp.gl.GlLab;
 import viscomp.gl.GlThread;
 import viscomp.gl.GlUnavailableException;
 import viscomp.gl.Snapshots;
-import viscomp.texture.Labs;
 
 @Command(name = "snapshot", description = "Render one frame of a lab offscreen and write it as PNG.")
 final class SnapshotCommand implements Callable<Integer> {
@@ -32,8 +35,12 @@ final class SnapshotCommand implements Callable<Integer> {
     @Mixin
     LabOptions options;
 
-    @Option(names = "--size", defaultValue = "512x512", description = "WIDTHxHEIGHT (default: ${DEFAULT-VALUE})")
+    @Option(names = "--size", description = "WIDTHxHEIGHT (default: 512x512; with --compare 1024x512, so each half is 512x512)")
     String size;
+
+    @Option(names = "--caption", arity = "0..1", fallbackValue = "full", paramLabel = "full|brief", description = "draw the demo's caption over the picture: lab, mode, live parameters (full adds the mode's description); "
+            + "with --compare the halves are labelled briefly without it")
+    String caption;
 
     @Option(names = "--frames", defaultValue = "1", description = "frames to draw before reading back (default: ${DEFAULT-VALUE})")
     int frames;
@@ -41,21 +48,40 @@ final class SnapshotCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, description = "the PNG to write")
     Path out;
 
+    /** The caption asked for: none by default; a comparison's halves are always labelled (briefly, unless --caption). */
+    private Caption.Detail detail() {
+        if (caption == null) return options.comparing() ? Caption.Detail.BRIEF : Caption.Detail.OFF;
+        return switch (caption) {
+            case "full" -> Caption.Detail.FULL;
+            case "brief" -> Caption.Detail.BRIEF;
+            default -> throw new BadInputException("--caption takes full or brief, not '" + caption + "'");
+        };
+    }
+
     @Override
     public Integer call() throws Exception {
-        int[] wh = Sizes.parse(size);
-        GlLab<?> lab = Labs.byName(labName);
-        options.applyTo(lab);
+        int[] wh = Sizes.parse(size != null ? size : options.comparing() ? "1024x512" : "512x512");
+        Caption.Detail detail = detail();
+        List<GlLab<?>> labs = options.labs(labName);
+        int n = Math.max(1, frames);
+        Duration timeout = Duration.ofMinutes(2);
         BufferedImage image;
         try (GlThread gl = GlThread.start()) {
-            image = Snapshots.renderSelectedMode(gl, lab, wh[0], wh[1], Math.max(1, frames), Duration.ofMinutes(2));
+            if (labs.size() == 2) {
+                image = Snapshots.renderSideBySide(gl, labs.get(0), labs.get(1), wh[0], wh[1], n, timeout, detail);
+            } else if (detail != Caption.Detail.OFF) {
+                image = Snapshots.renderCaptioned(gl, labs.get(0), wh[0], wh[1], n, timeout, detail);
+            } else {
+                image = Snapshots.renderSelectedMode(gl, labs.get(0), wh[0], wh[1], n, timeout);
+            }
         } catch (GlUnavailableException e) {
             spec.commandLine().getErr().println("error: " + e.getMessage());
             return Main.FAILED;
         }
         AtomicFiles.write(out, o -> ImageIO.write(image, "png", o));
-        spec.commandLine().getOut().println("wrote " + out + " (" + lab.name() + ", mode " + lab.mode().id()
-                + ", " + wh[0] + "x" + wh[1] + ")");
+        String modes = labs.stream().map(l -> l.mode().id()).collect(Collectors.joining(" | "));
+        spec.commandLine().getOut().println("wrote " + out + " (" + labs.get(0).name() + ", mode " + modes + ", " + wh[0] + "x" + wh[1]
+                + (detail != Caption.Detail.OFF ? ", captioned" : "") + ")");
         return Main.OK;
     }
 }
