@@ -123,6 +123,15 @@ public final class GlThread implements AutoCloseable {
         }
     }
 
+    /**
+     * Starts a task on the GL thread and returns at once: for work that runs as long as it likes (a demo's frame
+     * loop), where the caller must not wait. Tasks queued after it run when it returns.
+     */
+    public <T> Future<T> submit(Task<T> task) {
+        if (broken) throw new IllegalStateException("this GL thread was abandoned after a timeout; start a new one");
+        return executor.submit(() -> task.run(gl));
+    }
+
     /** Runs a task with a time limit of one minute. */
     public <T> T call(Task<T> task) {
         return call(task, Duration.ofMinutes(1));
