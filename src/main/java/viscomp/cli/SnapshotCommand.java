@@ -18,6 +18,7 @@ import picocli.CommandLine.Spec;
 
 import viscomp.AtomicFiles;
 import viscomp.BadInputException;
+import viscomp.Stubs;
 import viscomp.gl.Caption;
 import viscomp.gl.GlLab;
 import viscomp.gl.GlThread;
@@ -66,6 +67,7 @@ final class SnapshotCommand implements Callable<Integer> {
         int n = Math.max(1, frames);
         Duration timeout = Duration.ofMinutes(2);
         BufferedImage image;
+        Stubs.clearReached();
         try (GlThread gl = GlThread.start()) {
             if (labs.size() == 2) {
                 image = Snapshots.renderSideBySide(gl, labs.get(0), labs.get(1), wh[0], wh[1], n, timeout, detail);
@@ -76,6 +78,13 @@ final class SnapshotCommand implements Callable<Integer> {
             }
         } catch (GlUnavailableException e) {
             spec.commandLine().getErr().println("error: " + e.getMessage());
+            return Main.FAILED;
+        }
+        // A GLSL stub paints magenta instead of throwing: a picture of the placeholder is no result (`demo` shows it live).
+        if (!Stubs.reached().isEmpty()) {
+            spec.commandLine().getErr()
+                    .println(Main.NOT_DONE_YET + Stubs.reached().get(0) + " (no image written; `demo " + labs.get(0).name()
+                            + "` shows the placeholder)");
             return Main.FAILED;
         }
         AtomicFiles.write(out, o -> ImageIO.write(image, "png", o));

@@ -11,6 +11,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.Optional;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 
@@ -22,6 +23,7 @@ import viscomp.texture.ShadowMapLab;
  * The caption over a snapshot ({@code snapshot --caption}), by pixels: it is there, only where the model says,
  * large enough to read from the back of a lecture hall, and it says the parameters the frame was drawn with.
  */
+@Tag("instructor") // the lecture hall's tools: an instructor's, not in the student's skeleton
 @ExtendWith(GlExtension.class)
 class CaptionTest {
     static final Duration TIMEOUT = Duration.ofMinutes(2);

@@ -8,6 +8,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.Optional;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 
@@ -20,6 +21,7 @@ import viscomp.texture.ShadowMapLab;
  * {@code snapshot LAB --compare A,B}: each half is, pixel for pixel, the snapshot its mode makes alone at the
  * half's size (same camera, same time), and the labels cover only their boxes.
  */
+@Tag("instructor") // the lecture hall's tools: an instructor's, not in the student's skeleton
 @ExtendWith(GlExtension.class)
 class CompareSnapshotTest {
     static final Duration TIMEOUT = Duration.ofMinutes(2);
