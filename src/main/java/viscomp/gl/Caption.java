@@ -34,6 +34,8 @@ public final class Caption {
 
     /** The font's size (its em) as a share of the frame's height; DejaVu Sans capitals are 0.73 em. */
     public static final double FONT_SHARE = 0.042;
+    /** A frame over this many milliseconds is called slow on screen when the demo has no budget (--budget 0). */
+    public static final int SLOW_MILLIS = 100;
     /** The smallest font, for small windows. */
     public static final int MIN_FONT_PIXELS = 14;
     /** The accent down the edge of the caption whose side the keys act on, in a comparison. */
@@ -151,13 +153,14 @@ public final class Caption {
         List<String> w = new ArrayList<>();
         String name = live.renderer().contains(" (") ? live.renderer().substring(0, live.renderer().indexOf(" (")) : live.renderer();
         String driver = live.software() ? name + " (software)" : name;
-        if (live.busyMillis() > live.budgetMillis()) {
+        int slow = live.budgetMillis() > 0 ? live.budgetMillis() : SLOW_MILLIS; // --budget 0 draws full size, but slow is still slow
+        if (live.busyMillis() > slow) {
             w.add("drawing the next frame: " + duration(live.busyMillis()) + " so far (" + driver + "); keys act after it");
         }
         if (!live.drawn().equals(live.shown())) {
             w.add("drawn at " + live.drawn() + ", not " + live.shown() + ": " + driver + " took over " + live.budgetMillis()
                     + " ms a frame");
-        } else if (live.frameMillis() > live.budgetMillis()) {
+        } else if (live.frameMillis() > slow) {
             w.add("slow: " + duration(live.frameMillis()) + " a frame on " + driver);
         }
         return w;
