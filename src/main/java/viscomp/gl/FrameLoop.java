@@ -237,7 +237,7 @@ final class FrameLoop {
      * of it (twice the pixels cost at most twice as much, so the larger frame stays under the budget), unless that
      * larger size was over the budget for these modes in the last {@link #RETRY_NANOS}.
      */
-    private int nextStep(int step, double millis, long now) {
+    int nextStep(int step, double millis, long now) {
         if (budgetMillis <= 0) return 0;
         if (millis > budgetMillis) {
             if (step == MAX_STEP) return step;
