@@ -73,7 +73,15 @@ final class DemoCommand implements Callable<Integer> {
         }).open();
         demo.awaitClosed();
         // A frame still drawing (seconds, on a software renderer) is not waited for: the process ends without it.
-        if (!demo.awaitLabsReleased(java.time.Duration.ofMillis(300))) out.println(labName + ": quit while a frame was still drawing");
-        return demo.failure() == null ? Main.OK : Main.FAILED;
+        int code = demo.failure() == null ? Main.OK : Main.FAILED;
+        if (!demo.awaitLabsReleased(java.time.Duration.ofMillis(100))) {
+            // JOGL's exit hooks would wait for the context that frame holds (seconds on a software renderer):
+            // the window is gone and the screenshots written, so the process ends without them.
+            out.println(labName + ": quit while a frame was still drawing");
+            out.flush();
+            System.err.flush();
+            Runtime.getRuntime().halt(code);
+        }
+        return code;
     }
 }
