@@ -132,7 +132,7 @@ public final class WindowRunner {
         private final int[] readFramebuffers = new int[2];
         private final int[] textureWidth = new int[2];
         private final int[] textureHeight = new int[2];
-        private volatile Caption.Detail detail = Caption.Detail.FULL;
+        private volatile Caption.Detail detail = comparing ? Caption.Detail.BRIEF : Caption.Detail.FULL; // halves: less text over the picture
         private volatile boolean helpShown;
         private volatile int keysSide = -1; // -1 both sides, 0 left, 1 right
         private volatile boolean screenshotRequested;

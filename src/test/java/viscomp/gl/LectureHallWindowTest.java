@@ -181,6 +181,7 @@ class LectureHallWindowTest {
             assertTrue(w.caption(0).startsWith("mipmap-filters \u00b7 1/14 nearest"), w.caption(0));
             assertTrue(w.caption(1).startsWith("6/14 linear-mipmap-linear"), w.caption(1));
             assertTrue(w.caption(0).contains("keys here") && w.caption(1).contains("keys here"), "at first keys act on both");
+            assertFalse(w.caption(0).contains(left.mode().description()), "a comparison's labels start brief: " + w.caption(0));
             assertTrue(w.demo.title().contains("nearest (1/14)") && w.demo.title().contains("right: linear-mipmap-linear (6/14)"),
                     w.demo.title());
             w.press(KeyEvent.VK_TAB, '\t');
