@@ -40,7 +40,8 @@ class DemoWindowTest {
                 assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": the first frames were drawn");
                 for (int i = 1; i <= lab.modes().size(); i++) {
                     demo.press(KeyEvent.VK_SPACE, ' ');
-                    assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": frames after Space");
+                    // the lab draws on its own thread: the frame being drawn and the one after it may predate the key
+                    assertTrue(demo.awaitFrames(3, FRAME_WAIT), lab.name() + ": frames after Space");
                     LabMode expected = lab.modes().get(i % lab.modes().size());
                     assertTrue(demo.title().contains(" - " + expected.id() + " ("),
                             lab.name() + ": after " + i + " presses of Space the title names mode " + expected.id()
@@ -51,7 +52,7 @@ class DemoWindowTest {
                     assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": frames after its key " + key.key());
                 }
                 demo.press(KeyEvent.VK_LEFT, '\0');
-                assertTrue(demo.awaitFrames(2, FRAME_WAIT), lab.name() + ": frames after Left");
+                assertTrue(demo.awaitFrames(3, FRAME_WAIT), lab.name() + ": frames after Left");
                 assertTrue(demo.title().contains(" - " + lab.modes().get(lab.modes().size() - 1).id() + " ("),
                         lab.name() + ": Left from the first mode goes to the last: " + demo.title());
                 demo.press((short) 0, 'p');
