@@ -3,7 +3,9 @@ package viscomp.cli;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.List;
 import java.util.concurrent.Callable;
+import java.util.stream.Collectors;
 
 import javax.imageio.ImageIO;
 
@@ -17,11 +19,11 @@ import picocli.CommandLine.Spec;
 import viscomp.AtomicFiles;
 import viscomp.BadInputException;
 import viscomp.Stubs;
+import viscomp.gl.Caption;
 import viscomp.gl.GlLab;
 import viscomp.gl.GlThread;
 import viscomp.gl.GlUnavailableException;
 import viscomp.gl.Snapshots;
-import viscomp.texture.Labs;
 import viscomp.texture.ShadowMapLab;
 import viscomp.versus.ShadowMapVersusRayTraced;
 
@@ -36,8 +38,12 @@ final class SnapshotCommand implements Callable<Integer> {
     @Mixin
     LabOptions options;
 
-    @Option(names = "--size", defaultValue = "512x512", description = "WIDTHxHEIGHT (default: ${DEFAULT-VALUE})")
+    @Option(names = "--size", description = "WIDTHxHEIGHT (default: 512x512; with --compare 1024x512, so each half is 512x512)")
     String size;
+
+    @Option(names = "--caption", arity = "0..1", fallbackValue = "full", paramLabel = "full|brief", description = "draw the demo's caption over the picture: lab, mode, live parameters (full adds the mode's description); "
+            + "with --compare the halves are labelled briefly without it")
+    String caption;
 
     @Option(names = "--frames", defaultValue = "1", description = "frames to draw before reading back (default: ${DEFAULT-VALUE})")
     int frames;
@@ -49,23 +55,43 @@ final class SnapshotCommand implements Callable<Integer> {
             + "scene, the pixels where the shadow tests disagree marked (the image is twice as wide)")
     boolean versusRayTraced;
 
+    /** The caption asked for: none by default; a comparison's halves are always labelled (briefly, unless --caption). */
+    private Caption.Detail detail() {
+        if (caption == null) return options.comparing() ? Caption.Detail.BRIEF : Caption.Detail.OFF;
+        return switch (caption) {
+            case "full" -> Caption.Detail.FULL;
+            case "brief" -> Caption.Detail.BRIEF;
+            default -> throw new BadInputException("--caption takes full or brief, not '" + caption + "'");
+        };
+    }
+
     @Override
     public Integer call() throws Exception {
-        int[] wh = Sizes.parse(size);
-        GlLab<?> lab = Labs.byName(labName);
-        options.applyTo(lab);
+        int[] wh = Sizes.parse(size != null ? size : options.comparing() ? "1024x512" : "512x512");
+        Caption.Detail detail = detail();
+        List<GlLab<?>> labs = options.labs(labName);
+        int n = Math.max(1, frames);
+        Duration timeout = Duration.ofMinutes(2);
         BufferedImage image;
         Stubs.clearReached();
+        GlLab<?> lab = labs.get(0);
         if (versusRayTraced && !(lab instanceof ShadowMapLab)) {
             throw new BadInputException("--versus-ray-traced: only the shadow-map lab has a ray-traced counterpart, not " + lab.name());
+        }
+        if (versusRayTraced && (labs.size() == 2 || detail != Caption.Detail.OFF)) {
+            throw new BadInputException("--versus-ray-traced is a comparison of its own: not with --compare or --caption");
         }
         ShadowMapVersusRayTraced.Result versus = null;
         try (GlThread gl = GlThread.start()) {
             if (versusRayTraced) {
-                versus = ShadowMapVersusRayTraced.render(gl, (ShadowMapLab) lab, wh[0], wh[1], Duration.ofMinutes(2));
+                versus = ShadowMapVersusRayTraced.render(gl, (ShadowMapLab) lab, wh[0], wh[1], timeout);
                 image = versus.image();
+            } else if (labs.size() == 2) {
+                image = Snapshots.renderSideBySide(gl, labs.get(0), labs.get(1), wh[0], wh[1], n, timeout, detail);
+            } else if (detail != Caption.Detail.OFF) {
+                image = Snapshots.renderCaptioned(gl, lab, wh[0], wh[1], n, timeout, detail);
             } else {
-                image = Snapshots.renderSelectedMode(gl, lab, wh[0], wh[1], Math.max(1, frames), Duration.ofMinutes(2));
+                image = Snapshots.renderSelectedMode(gl, lab, wh[0], wh[1], n, timeout);
             }
         } catch (GlUnavailableException e) {
             spec.commandLine().getErr().println("error: " + e.getMessage());
@@ -73,13 +99,15 @@ final class SnapshotCommand implements Callable<Integer> {
         }
         // A GLSL stub paints magenta instead of throwing: a picture of the placeholder is no result (`demo` shows it live).
         if (!Stubs.reached().isEmpty()) {
-            spec.commandLine().getErr().println(Main.NOT_DONE_YET + Stubs.reached().get(0) + " (no image written; `demo " + lab.name()
-                    + "` shows the placeholder)");
+            spec.commandLine().getErr()
+                    .println(Main.NOT_DONE_YET + Stubs.reached().get(0) + " (no image written; `demo " + labs.get(0).name()
+                            + "` shows the placeholder)");
             return Main.FAILED;
         }
         AtomicFiles.write(out, o -> ImageIO.write(image, "png", o));
-        spec.commandLine().getOut().println("wrote " + out + " (" + lab.name() + ", mode " + lab.mode().id()
-                + ", " + image.getWidth() + "x" + image.getHeight() + ")");
+        String modes = labs.stream().map(l -> l.mode().id()).collect(Collectors.joining(" | "));
+        spec.commandLine().getOut().println("wrote " + out + " (" + lab.name() + ", mode " + modes + ", " + image.getWidth() + "x"
+                + image.getHeight() + (detail != Caption.Detail.OFF ? ", captioned" : "") + ")");
         if (versus != null) {
             spec.commandLine().getOut().printf(java.util.Locale.ROOT,
                     "shadow map against ray traced: %d pixels compared, %d shadowed that the light reaches (red), %d lit that are in shadow (yellow)%n",

@@ -101,6 +101,13 @@ public final class DisplacementMappingLab extends GlLab<DisplacementMappingLab.M
                 new LabKey('w', "coarse: the triangles' edges on/off", () -> coarseEdges = !coarseEdges));
     }
 
+    @Override
+    public List<String> liveParameters() {
+        if (mode() != Mode.COARSE) return List.of("height scale " + decimal(heightScale));
+        return List.of("height scale " + decimal(heightScale), "heights " + (coarseAveraged ? "averaged (A)" : "the fine sphere's (A)"),
+                "edges " + (coarseEdges ? "on (W)" : "off (W)"));
+    }
+
     private void tell(float scale) {
         setHeightScale(scale);
         System.out.println(name() + ": height scale " + scale + " (the unit sphere's radius is 1)");

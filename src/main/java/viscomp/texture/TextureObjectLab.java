@@ -6,6 +6,7 @@ import com.jogamp.math.Matrix4f;
 import com.jogamp.opengl.GL3;
 
 import java.io.File;
+import java.util.List;
 import java.nio.FloatBuffer;
 import java.util.List;
 import java.util.regex.Matcher;
@@ -75,6 +76,13 @@ public final class TextureObjectLab extends GlLab<TextureObjectLab.Mode> {
         super("texture-object", Mode.class,
                 "OpenGL core functions: glGenTextures, glBindTexture, glTexImage2D, glTexParameteri");
         acceptTextureFile(file -> textureFile = TextureFiles.requireReadable(file));
+    }
+
+    @Override
+    public List<String> liveParameters() {
+        int loupe = LOUPE_MAGNIFICATIONS[loupeIndex];
+        return List.of("image " + texWidth + " x " + texHeight + " texels",
+                loupe == 0 ? "no loupe (Z)" : "loupe " + loupe + " pixels a texel (Z)");
     }
 
     @Override

@@ -1,5 +1,6 @@
 package viscomp.versus;
 
+import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
 import java.io.PrintStream;
 import java.nio.file.Path;
@@ -23,7 +24,7 @@ import viscomp.texture.ShadowMapScene;
 /**
  * {@code demo shadow-map}'s X: the demo's scene and settings as they are now (after the b, v, r, f, l, g keys) against
  * the ray tracer's exact shadow, made beside the demo (its own offscreen GL context and the CPU, so the demo keeps
- * running), shown in a window of its own (pressed again, the window shows the new comparison) and written as a PNG.
+ * running), written as a PNG (its path printed) and, where AWT has a display, shown in a window of its own.
  */
 public final class VersusKey {
     private final ShadowMapLab lab;
@@ -47,7 +48,7 @@ public final class VersusKey {
     public static LabKey forDemo(ShadowMapLab lab, int width, int height, Path folder, PrintStream out) {
         VersusKey key = new VersusKey(lab, width, height, folder, out);
         return new LabKey('x',
-                "the shadow map against the ray tracer's exact shadow, side by side, disagreements marked (a window and a PNG)",
+                "the shadow map against the ray tracer's exact shadow, side by side, disagreements marked (written as a PNG)",
                 key::press);
     }
 
@@ -69,7 +70,8 @@ public final class VersusKey {
                 out.printf(Locale.ROOT,
                         "wrote %s: %d pixels compared, %d shadowed that the light reaches (red), %d lit that are in shadow (yellow)%n",
                         file, r.compared(), r.falseShadows(), r.missedShadows());
-                SwingUtilities.invokeLater(() -> show(r.image()));
+                // The demo runs AWT headless (NEWT draws its window; docs/lecture-hall.md): then the PNG is the result.
+                if (!GraphicsEnvironment.isHeadless()) SwingUtilities.invokeLater(() -> show(r.image()));
             } catch (RuntimeException e) {
                 out.println("x: the comparison failed: " + e);
             } finally {
