@@ -1,6 +1,12 @@
 package viscomp.raytrace.io;
 
+import java.io.IOException;
 import java.nio.file.Path;
+import java.util.Iterator;
+
+import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.stream.ImageInputStream;
 import java.util.Set;
 
 import viscomp.BadInputException;
@@ -10,6 +16,7 @@ import viscomp.raytrace.material.ImageHeights;
 import viscomp.raytrace.material.ImageTexture;
 import viscomp.raytrace.material.Texture;
 import viscomp.raytrace.scene.FilmEncoding;
+import viscomp.raytrace.scene.MemoryBudget;
 import viscomp.sampling.ColorSpace;
 import viscomp.sampling.Image;
 import viscomp.sampling.MagFilter;
@@ -39,9 +46,40 @@ final class ImageTextures {
         return new ImageHeights(sampler(image, baseDir, ColorSpace.LINEAR));
     }
 
+    /**
+     * Bytes a texel takes while a texture is read: the decoded 8-bit image (4), the float image the sampler filters (16),
+     * and its MIP levels (a third of that), rounded up.
+     */
+    static final long BYTES_PER_TEXEL = 4 + 16 + 6;
+
+    /** The width and height an image file's header declares, or null when no reader knows the file (Image.read then says so). */
+    static int[] headerSize(Path path) {
+        try (ImageInputStream in = ImageIO.createImageInputStream(path.toFile())) {
+            if (in == null) return null;
+            Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
+            if (!readers.hasNext()) return null;
+            ImageReader reader = readers.next();
+            try {
+                reader.setInput(in, true, true);
+                return new int[] {reader.getWidth(0), reader.getHeight(0)};
+            } finally {
+                reader.dispose();
+            }
+        } catch (IOException | RuntimeException e) {
+            return null; // a header that cannot be read: decoding it reports the problem
+        }
+    }
+
     private static Sampler sampler(YamlMap image, Path baseDir, ColorSpace space) {
         YamlNode fileNode = image.get("file");
         Path path = baseDir.resolve(fileNode.asString("file"));
+        int[] size = headerSize(path);
+        if (size != null) {
+            long texels = (long) size[0] * size[1];
+            String refusal = MemoryBudget.check("the " + size[0] + "x" + size[1] + " texture", BYTES_PER_TEXEL * texels, null,
+                    "use a smaller image");
+            if (refusal != null) throw fileNode.error("image " + path + ": " + refusal);
+        }
         Image picture;
         try {
             picture = Image.read(path, space);

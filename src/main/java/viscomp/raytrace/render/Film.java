@@ -6,15 +6,38 @@ import viscomp.raytrace.math.Color;
 import viscomp.raytrace.scene.FilmEncoding;
 import viscomp.raytrace.scene.Quantization;
 
-/** The image being rendered: one linear RGB colour per pixel (a flat array: rows are written by different threads). */
+/**
+ * The image being rendered: one linear RGB colour per pixel (a flat array: rows are written by different threads). Kept as
+ * float, not double, which halves the film, the largest thing a render allocates ({@link RenderMemory}): the output is 8
+ * bits a channel, and a float is within 2^-24 (relative) of the double it stores, a 65,000th of one step of 255. That is
+ * exact enough everywhere but at a rounding boundary, where scene files put many colours (0.9 x 255 = 229.5: the double
+ * 0.9 rounds up to 230, the float 0.9f down to 229); there {@link #set} stores the neighbouring float on the double's
+ * side, so the bytes are those of a double film for the encoding and quantization the film was made for.
+ */
 public final class Film {
-    private final int width, height;
-    private final double[] rgb;
+    /** Bytes per pixel: three floats. */
+    public static final int BYTES_PER_PIXEL = 3 * Float.BYTES;
 
+    private final int width, height;
+    private final float[] rgb;
+    private final FilmEncoding encoding;
+    private final Quantization quantization;
+
+    /** A film for linear values rounded to bytes (the defaults). */
     public Film(int width, int height) {
+        this(width, height, FilmEncoding.LINEAR, Quantization.ROUND);
+    }
+
+    /** A film whose bytes will be encoded and quantized so (the floats it keeps give the bytes a double would). */
+    public Film(int width, int height, FilmEncoding encoding, Quantization quantization) {
+        if (width < 1 || height < 1 || 3L * width * height > Integer.MAX_VALUE - 8) {
+            throw new IllegalArgumentException("a film of " + width + "x" + height + " pixels cannot be held in one array");
+        }
         this.width = width;
         this.height = height;
-        this.rgb = new double[3 * width * height];
+        this.rgb = new float[3 * width * height];
+        this.encoding = encoding;
+        this.quantization = quantization;
     }
 
     public int width() { return width; }
@@ -23,9 +46,16 @@ public final class Film {
 
     public void set(int x, int y, Color c) {
         int i = 3 * (y * width + x);
-        rgb[i] = c.r();
-        rgb[i + 1] = c.g();
-        rgb[i + 2] = c.b();
+        rgb[i] = keep(c.r());
+        rgb[i + 1] = keep(c.g());
+        rgb[i + 2] = keep(c.b());
+    }
+
+    /** The float nearest to {@code c} that gives c's byte: (float) c, or its neighbour on c's side of a rounding boundary. */
+    private float keep(double c) {
+        float f = (float) c;
+        if (toByte(f, encoding, quantization) == toByte(c, encoding, quantization)) return f;
+        return c > f ? Math.nextUp(f) : Math.nextDown(f);
     }
 
     public Color get(int x, int y) {

@@ -1,6 +1,7 @@
 package viscomp.raytrace.render;
 
 import java.util.ArrayList;
+import java.util.BitSet;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.IntConsumer;
@@ -27,16 +28,20 @@ public final class Renderer {
     /** Offsets the random streams of adaptive supersampling's second pass from the first's. */
     private static final long SECOND_PASS = 0x5EC0_4D_9A55L;
 
-    /** @param rowsDone called (from any thread) with the number of rows finished so far; may be null */
+    /**
+     * @param rowsDone called (from any thread) with the number of rows finished so far; may be null
+     * @throws viscomp.BadInputException before allocating anything, when the render would not fit in the heap ({@link RenderMemory})
+     */
     public static RenderResult render(Scene scene, RenderOptions options, IntConsumer rowsDone) {
         RenderSettings s = scene.settings();
+        RenderMemory.of(scene, options).require(scene);
         long buildStart = System.nanoTime();
         Accelerator accelerator = Accelerators.build(options.accelerator(), scene.shapes());
         double buildMillis = (System.nanoTime() - buildStart) / 1e6;
 
         Camera camera = scene.camera().camera(s.width(), s.height());
         RayTracer tracer = new RayTracer(scene, accelerator);
-        Film film = new Film(s.width(), s.height());
+        Film film = new Film(s.width(), s.height(), s.encoding(), s.quantization());
         int threads = Math.max(1, Math.min(options.threads(), s.height()));
         List<TraceContext> contexts = new ArrayList<>();
         // Each sample's ray cone spans the pixel's angle divided among the k x k samples.
@@ -66,19 +71,21 @@ public final class Renderer {
         long refined = 0;
         if (passes == 2) {
             // Pass 2: "refine only where neighbouring samples differ": k x k jittered samples where a pixel's
-            // centre differs from a neighbour's centre by more than the threshold.
-            Film centres = copy(film);
-            boolean[] refine = new boolean[s.width() * s.height()];
+            // centre differs from a neighbour's centre by more than the threshold (all decided before any is refined).
+            Film centres = film;
+            BitSet refine = new BitSet(s.width() * s.height()); // one bit a pixel (RenderMemory counts it)
             for (int y = 0; y < s.height(); y++) {
                 for (int x = 0; x < s.width(); x++) {
-                    refine[y * s.width() + x] = differsFromNeighbour(centres, x, y, s.adaptiveThreshold());
-                    if (refine[y * s.width() + x]) refined++;
+                    if (differsFromNeighbour(centres, x, y, s.adaptiveThreshold())) {
+                        refine.set(y * s.width() + x);
+                        refined++;
+                    }
                 }
             }
             parallelRows(contexts, s.height(), (y, ctx) -> {
                 double[] offsets = new double[2 * s.samplesPerPixel()];
                 for (int x = 0; x < s.width(); x++) {
-                    if (!refine[y * s.width() + x]) continue;
+                    if (!refine.get(y * s.width() + x)) continue;
                     ctx.random.reseed(RandomStream.pixelSeed(s.seed() ^ SECOND_PASS, (long) y * s.width() + x));
                     film.set(x, y, samplePixel(camera, tracer, x, y, Antialiasing.JITTERED, s.samplesPerSide(), offsets, ctx));
                 }
@@ -124,12 +131,6 @@ public final class Renderer {
             }
         }
         return false;
-    }
-
-    private static Film copy(Film f) {
-        Film c = new Film(f.width(), f.height());
-        for (int y = 0; y < f.height(); y++) for (int x = 0; x < f.width(); x++) c.set(x, y, f.get(x, y));
-        return c;
     }
 
     private interface RowJob {

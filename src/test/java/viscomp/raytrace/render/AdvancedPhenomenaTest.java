@@ -36,8 +36,9 @@ class AdvancedPhenomenaTest {
                 TestScenes.objects(new AxisPlane(1, 0), TestScenes.emissive(Color.WHITE)), List.of(), fog, 0);
         Color c = TestScenes.render(scene).film().get(0, 0);
         double f = Math.exp(-0.3 * 2);
-        assertEquals(f + (1 - f) * 0.5, c.r(), 1e-9, "red: the floor's 1 and the fog's 0.5");
-        assertEquals(f, c.g(), 1e-9, "green: the floor's 1, the fog's 0");
+        // The film keeps floats: within 2^-24 (relative) of the double the ray tracer computed.
+        assertEquals(f + (1 - f) * 0.5, c.r(), 1e-7, "red: the floor's 1 and the fog's 0.5");
+        assertEquals(f, c.g(), 1e-7, "green: the floor's 1, the fog's 0");
         Scene sky = new Scene("fog", new CameraSpec(new Vec3(0, 2, 0), new Vec3(0, 4, 0), Vec3.Z, 1, FovAxis.HORIZONTAL),
                 RenderSettings.builder().size(1, 1).build(), TestScenes.objects(new AxisPlane(1, 0), TestScenes.emissive(Color.WHITE)),
                 List.of(), fog, 0);

@@ -60,7 +60,7 @@ class RecursionTest {
         Material glass = Material.builder("glass").transparent(new Color(0.9, 0.9, 0.9))
                 .ior(viscomp.raytrace.material.RefractiveIndex.constant(1.5)).build();
         Scene scene = downAtFloor(glass, List.of(new AxisPlane(1, -2), TestScenes.emissive(new Color(0, 1, 0))), 5);
-        Color c = TestScenes.render(scene).film().get(0, 0);
+        Color c = traceDownAtFloor(scene);
         assertEquals(0.9, c.g(), 1e-9, "k_t 0.9 times the green glow seen through the glass");
     }
 
