@@ -33,6 +33,7 @@ import viscomp.raytrace.light.PointLight;
 import viscomp.raytrace.material.BumpMap;
 import viscomp.raytrace.material.CheckerTexture;
 import viscomp.raytrace.material.HeightField;
+import viscomp.raytrace.material.Fresnel;
 import viscomp.raytrace.material.Material;
 import viscomp.raytrace.material.RefractiveIndex;
 import viscomp.raytrace.material.Texture;
@@ -165,7 +166,7 @@ public final class SceneReader {
         // ---- materials
 
         private static final Set<String> MATERIAL_KEYS = Set.of("ambient", "diffuse", "specular", "shininess", "emission", "reflective",
-                "transparent", "ior", "fresnel", "texture", "bump");
+                "transparent", "ior", "fresnel", "absorption", "texture", "bump");
 
         private Material material(String name, YamlMap m) {
             Material.Builder b = Material.builder(name);
@@ -173,9 +174,11 @@ public final class SceneReader {
                 b.ambient(m.getColor("ambient", Color.BLACK)).diffuse(m.getColor("diffuse", Color.BLACK))
                         .specular(m.getColor("specular", Color.BLACK)).shininess(m.getDouble("shininess", 1))
                         .emission(m.getColor("emission", Color.BLACK)).reflective(m.getColor("reflective", Color.BLACK))
-                        .transparent(m.getColor("transparent", Color.BLACK)).fresnel(m.getBoolean("fresnel", false));
+                        .transparent(m.getColor("transparent", Color.BLACK)).fresnel(fresnel(m.opt("fresnel")));
                 YamlNode ior = m.opt("ior");
                 if (ior != null) b.ior(refractiveIndex(ior));
+                YamlNode absorption = m.opt("absorption");
+                if (absorption != null) absorption(absorption.asMap("absorption"), b);
                 YamlNode tex = m.opt("texture");
                 if (tex != null) b.texture(texture(tex.asMap("texture")));
                 YamlNode bump = m.opt("bump");
@@ -185,6 +188,28 @@ public final class SceneReader {
             }
             m.finish("material '" + name + "'", MATERIAL_KEYS);
             return b.build();
+        }
+
+        /** {@code fresnel: schlick | exact | none}; true (Schlick's) and false (none) as before the exact form existed. */
+        private static Fresnel.Form fresnel(YamlNode n) {
+            if (n == null) return Fresnel.Form.NONE;
+            String text = n.asString("fresnel");
+            if (text.equals("true")) return Fresnel.Form.SCHLICK;
+            if (text.equals("false")) return Fresnel.Form.NONE;
+            for (Fresnel.Form f : Fresnel.Form.values()) if (f.id().equals(text)) return f;
+            throw n.error("fresnel: expected schlick, exact or none (true is schlick, false none), found '" + text + "'");
+        }
+
+        /** {@code absorption: {color: [r, g, b], distance: d}}: Beer-Lambert, what is left of white light after d inside. */
+        private static void absorption(YamlMap a, Material.Builder b) {
+            Color left = a.get("color").asColor("absorption color");
+            double distance = a.get("distance").asDouble("absorption distance");
+            try {
+                b.absorption(left, distance);
+            } catch (IllegalArgumentException e) {
+                throw a.error(e.getMessage());
+            }
+            a.finish("absorption", Set.of("color", "distance"));
         }
 
         private RefractiveIndex refractiveIndex(YamlNode n) {

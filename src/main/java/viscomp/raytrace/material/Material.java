@@ -13,7 +13,8 @@ public final class Material {
     private final Color ambient, diffuse, specular, emission, reflective, transparent;
     private final double shininess;
     private final RefractiveIndex ior;
-    private final boolean fresnel;
+    private final Fresnel.Form fresnel;
+    private final Color absorption;
     private final Texture texture;
     private final BumpMap bump;
 
@@ -28,6 +29,7 @@ public final class Material {
         this.shininess = b.shininess;
         this.ior = b.ior;
         this.fresnel = b.fresnel;
+        this.absorption = b.absorption;
         this.texture = b.texture;
         this.bump = b.bump;
     }
@@ -62,9 +64,29 @@ public final class Material {
 
     public RefractiveIndex ior() { return ior; }
 
-    /** Weight reflection and refraction by Schlick's Fresnel approximation instead of the fixed k_r and k_t. */
-    public boolean fresnel() {
+    /**
+     * How reflection and refraction are weighted: the fixed k_r and k_t ({@link Fresnel.Form#NONE}), or by Schlick's
+     * approximation or the exact Fresnel equations of the indices on the two sides.
+     */
+    public Fresnel.Form fresnel() {
         return fresnel;
+    }
+
+    /**
+     * Beer-Lambert absorption inside the material as a medium: per channel the coefficient sigma with transmittance
+     * exp(-sigma d) after a distance d travelled inside. Black (the default) absorbs nothing.
+     */
+    public Color absorption() { return absorption; }
+
+    public boolean absorbs() { return !absorption.isBlack(); }
+
+    /**
+     * Nothing but a medium's boundary: transparent, with no Phong terms, mirror, emission or texture. Where such a boundary
+     * separates two media of the same index it is no surface at all (the ray tracer lets the ray pass on).
+     */
+    public boolean isOnlyTransparent() {
+        return isTransparent() && ambient.isBlack() && diffuse.isBlack() && specular.isBlack() && emission.isBlack()
+                && reflective.isBlack() && texture == null && bump == null;
     }
 
     /** May be null: then the material does no texture lookups. */
@@ -95,7 +117,8 @@ public final class Material {
                 reflective = Color.BLACK, transparent = Color.BLACK;
         private double shininess = 1;
         private RefractiveIndex ior = RefractiveIndex.VACUUM;
-        private boolean fresnel;
+        private Fresnel.Form fresnel = Fresnel.Form.NONE;
+        private Color absorption = Color.BLACK;
         private Texture texture;
         private BumpMap bump;
 
@@ -108,7 +131,30 @@ public final class Material {
         public Builder reflective(Color c) { this.reflective = check(c, "reflective"); return this; }
         public Builder transparent(Color c) { this.transparent = check(c, "transparent"); return this; }
         public Builder ior(RefractiveIndex n) { this.ior = n; return this; }
-        public Builder fresnel(boolean on) { this.fresnel = on; return this; }
+        /** Schlick's approximation (true, as scene files have said since before the exact form) or the fixed weights. */
+        public Builder fresnel(boolean on) {
+            return fresnel(on ? Fresnel.Form.SCHLICK : Fresnel.Form.NONE);
+        }
+        public Builder fresnel(Fresnel.Form form) { this.fresnel = java.util.Objects.requireNonNull(form); return this; }
+
+        /**
+         * Beer-Lambert absorption given as what is left of white light after {@code distance} inside: {@code remaining}
+         * (each channel in (0, 1]), so sigma = -ln(remaining) / distance.
+         */
+        public Builder absorption(Color remaining, double distance) {
+            if (!(distance > 0) || !Double.isFinite(distance)) {
+                throw new IllegalArgumentException("absorption distance must be a number > 0, not " + distance);
+            }
+            double[] c = {remaining.r(), remaining.g(), remaining.b()};
+            for (double x : c) {
+                if (!(x > 0 && x <= 1)) {
+                    throw new IllegalArgumentException(
+                            "absorption color: each channel is the share left after the distance, in (0, 1], not " + remaining);
+                }
+            }
+            this.absorption = new Color(-Math.log(c[0]) / distance, -Math.log(c[1]) / distance, -Math.log(c[2]) / distance);
+            return this;
+        }
         public Builder texture(Texture t) { this.texture = t; return this; }
         public Builder bump(BumpMap b) { this.bump = b; return this; }
 

@@ -36,6 +36,17 @@ public final class RayTracer {
     private final SkipUnneeded skipping;
     private final WavelengthBands bands;
     private final SecondaryRays secondaryRays;
+    private final Media media;
+    /** For tests: told of every transparent surface crossed, with the indices on its two sides; null when nobody listens. */
+    CrossingLog crossingLog;
+
+    /** What a test learns of each transparent surface a ray meets ({@link Media}). */
+    interface CrossingLog {
+        void crossed(int depth, int object, double n1, double n2, Vec3 point, Vec3 direction);
+    }
+
+    /** Index-matched boundaries passed in a row without spending a recursion level; beyond this they are shaded. */
+    static final int MAX_PASS_THROUGH = 32;
 
     public RayTracer(Scene scene, Accelerator accelerator) {
         this.objects = scene.objects().toArray(new SceneObject[0]);
@@ -47,6 +58,7 @@ public final class RayTracer {
         this.accelerator = skipping.forShadowRays(accelerator);
         this.bands = new WavelengthBands(settings.wavelengthBands());
         this.secondaryRays = SecondaryRays.of(settings);
+        this.media = new Media(objects);
     }
 
     public SceneAnalysis analysis() { return analysis; }
@@ -54,6 +66,7 @@ public final class RayTracer {
     /** A primary ray's colour: raytrace(v, d) at depth 0 with full weight, all wavelengths together. */
     public Color tracePrimary(Ray ray, TraceContext ctx) {
         ctx.counters.rays.primary++;
+        ctx.mediaCount[0] = 0; // the camera is in air
         Color c = raytrace(ray, 0, 1, -1, ctx);
         if (c.isFinite()) return c;
         ctx.counters.nonFiniteSamples++; // never expected: every input is checked; but a pixel must never be NaN
@@ -68,15 +81,33 @@ public final class RayTracer {
      * @param band the wavelength band this ray carries, or -1 for all wavelengths (see {@link WavelengthBands})
      */
     public Color raytrace(Ray ray, int depth, double weight, int band, TraceContext ctx) {
+        return raytrace(ray, depth, weight, band, 0, ctx);
+    }
+
+    private Color raytrace(Ray ray, int depth, double weight, int band, int passedThrough, TraceContext ctx) {
         // "Initialise position t on ray l to infinity and the nearest object n to empty;
         //  for each object o: if its closest intersection p is closer than t, set t to p and n to o."
         Hit hit = ctx.hits[depth].reset(Double.POSITIVE_INFINITY);
+        Material medium = media.innermostMaterial(ctx.media[depth], ctx.mediaCount[depth]);
         if (!accelerator.closestHit(ray, 0, hit, ctx.counters, ctx.traversal)) {
             // "If n is empty, return background colour."
-            return fog == null ? settings.background() : fog.color();
+            return absorbed(medium, Double.POSITIVE_INFINITY, fog == null ? settings.background() : fog.color());
         }
         ShadingPoint t = shadingPoint(ray, hit, depth, ctx);
         Material m = t.material;
+        if (m.isTransparent()) {
+            cross(ray, hit, t, depth, band, ctx);
+            if (t.n1 == t.n2 && m.isOnlyTransparent() && passedThrough < MAX_PASS_THROUGH) {
+                // Two media of the same index meet here: no surface at all. The ray goes on, one level no deeper.
+                Ray beyond = secondaryRays.spawn(t.point, t.pointError, t.geometricNormal, t.direction);
+                double travelled = hit.t;
+                ctx.mediaCount[depth] = Media.copy(ctx.mediaBeyond[depth], ctx.mediaBeyondCount[depth], ctx.media[depth]);
+                Color kt = m.transparent();
+                Color c = kt.times(raytrace(beyond, depth, weight * kt.max(), band, passedThrough + 1, ctx));
+                c = absorbed(medium, travelled, c);
+                return fog == null ? c : fog.apply(c, travelled);
+            }
+        }
         // Ambient and emitted light, then "for each light source k ... compute the amount of light c_k reaching t".
         Color c = m.emission().plus(m.ambient().times(t.texel).times(settings.ambientLight()));
         c = c.plus(directLight(t, ctx));
@@ -86,8 +117,45 @@ public final class RayTracer {
         } else if (m.isReflective() || m.isTransparent()) {
             ctx.counters.skipped.raysAtMaxDepth++;
         }
-        // "Return combination of colours c_r, c_t and c_k."
+        // The medium the ray came through absorbs on the way (Beer-Lambert); "return combination of colours c_r, c_t and c_k."
+        c = absorbed(medium, hit.t, c);
         return fog == null ? c : fog.apply(c, hit.t);
+    }
+
+    /** Beer-Lambert: {@code c} after {@code distance} through {@code medium} (null: air, nothing absorbed). */
+    private static Color absorbed(Material medium, double distance, Color c) {
+        if (medium == null || !medium.absorbs()) return c;
+        Color sigma = medium.absorption();
+        return new Color(c.r() * transmittance(sigma.r(), distance), c.g() * transmittance(sigma.g(), distance),
+                c.b() * transmittance(sigma.b(), distance));
+    }
+
+    private static double transmittance(double sigma, double distance) {
+        return sigma == 0 ? 1 : Math.exp(-sigma * distance); // exp(-0 * infinity) would be NaN
+    }
+
+    /**
+     * The media on both sides of the transparent surface at t ({@link Media}): n1, n2 and the media beyond, including
+     * the surfaces of other transparent objects that coincide with this one.
+     */
+    private void cross(Ray ray, Hit hit, ShadingPoint t, int depth, int band, TraceContext ctx) {
+        int[] before = ctx.media[depth], beyond = ctx.mediaBeyond[depth];
+        int count = Media.copy(before, ctx.mediaCount[depth], beyond);
+        if (t.fromOutside) {
+            t.n1 = media.innermost(before, ctx.mediaCount[depth], band, bands);
+            count = Media.enter(beyond, count, hit.shape);
+        } else {
+            t.n1 = Media.index(t.material, band, bands);
+            count = media.leave(beyond, count, hit.shape);
+        }
+        if (media.coincidenceCandidates() > 0) {
+            double cos = Math.max(Math.abs(t.direction.dot(t.geometricNormal)), 1e-3);
+            double tolerance = 2 * secondaryRays.offsetDistance(t.point, t.pointError) / cos;
+            count = media.crossCoincident(ray, hit.t, tolerance, hit.shape, beyond, count, ctx);
+        }
+        ctx.mediaBeyondCount[depth] = count;
+        t.n2 = media.innermost(beyond, count, band, bands);
+        if (crossingLog != null) crossingLog.crossed(depth, hit.shape, t.n1, t.n2, t.point, t.direction);
     }
 
     /** The point t that {@code hit} found: n's surface there (bumped), its normals facing the ray, its error bound, its texel. */
@@ -168,9 +236,9 @@ public final class RayTracer {
     private Color reflectedAndRefracted(ShadingPoint t, int depth, double weight, int band, TraceContext ctx) {
         Material m = t.material;
         Vec3 d = t.direction, normal = t.normal;
-        // The refracted direction (and whether there is one) decides how much is reflected.
-        double ior = band < 0 ? m.ior().nominal() : m.ior().at(bands.wavelength(band));
-        double n1 = t.fromOutside ? 1 : ior, n2 = t.fromOutside ? ior : 1;
+        // The refracted direction (and whether there is one) decides how much is reflected. n1 is the medium the ray
+        // is in, n2 the one beyond the surface (Media: 1 and the material's index for one object in air).
+        double n1 = t.n1, n2 = t.n2;
         boolean refracts = skipping.refracts(m);
         Vec3 refracted = refracts ? Refraction.refract(d, normal, n1 / n2) : null;
         Color kr = m.reflective(), kt = m.transparent();
@@ -179,8 +247,8 @@ public final class RayTracer {
             if (refracts && refracted == null) { // total internal reflection
                 reflectWeight = kr.plus(kt);
                 refractWeight = Color.BLACK;
-            } else if (m.fresnel()) {
-                double f = Fresnel.schlick(n1, n2, -d.dot(normal), -refracted.dot(normal));
+            } else if (m.fresnel() != Fresnel.Form.NONE) {
+                double f = m.fresnel().reflectance(n1, n2, -d.dot(normal), -refracted.dot(normal));
                 reflectWeight = kr.plus(kt.times(f));
                 refractWeight = kt.times(1 - f);
             }
@@ -191,7 +259,7 @@ public final class RayTracer {
         double reflectedPath = weight * reflectWeight.max();
         if (skipping.castsSecondaryRay(reflectWeight, reflectedPath, ctx.counters)) {
             ctx.counters.rays.reflection++;
-            c = c.plusWeighted(reflectWeight, raytraceFrom(t, Reflection.reflect(d, normal), depth, reflectedPath, band, ctx));
+            c = c.plusWeighted(reflectWeight, raytraceFrom(t, Reflection.reflect(d, normal), false, depth, reflectedPath, band, ctx));
         }
         // c_t: raytrace(t, r') along the refraction r' (one per wavelength band for dispersive glass).
         double refractedPath = weight * refractWeight.max();
@@ -200,7 +268,7 @@ public final class RayTracer {
                 c = dispersed(c, t, refractWeight, depth, refractedPath, ctx);
             } else {
                 ctx.counters.rays.refraction++;
-                c = c.plusWeighted(refractWeight, raytraceFrom(t, refracted, depth, refractedPath, band, ctx));
+                c = c.plusWeighted(refractWeight, raytraceFrom(t, refracted, true, depth, refractedPath, band, ctx));
             }
         }
         return c;
@@ -213,23 +281,33 @@ public final class RayTracer {
     private Color dispersed(Color c, ShadingPoint t, Color refractWeight, int depth, double weight, TraceContext ctx) {
         Vec3 d = t.direction, normal = t.normal;
         for (int b = 0; b < bands.count(); b++) {
-            double nb = t.material.ior().at(bands.wavelength(b));
-            Vec3 dir = Refraction.refract(d, normal, t.fromOutside ? 1 / nb : nb);
+            // n1 and n2 at this band's wavelength, between the same media as the nominal pair.
+            double n1 = t.fromOutside
+                    ? media.innermost(ctx.media[depth], ctx.mediaCount[depth], b, bands)
+                    : Media.index(t.material, b, bands);
+            double n2 = media.innermost(ctx.mediaBeyond[depth], ctx.mediaBeyondCount[depth], b, bands);
+            Vec3 dir = Refraction.refract(d, normal, n1 / n2);
             Color bandWeight = refractWeight.times(bands.weight(b));
             if (dir == null) {
                 // This band is totally reflected while the others pass: its share goes to reflection.
                 ctx.counters.rays.reflection++;
-                c = c.plusWeighted(bandWeight, raytraceFrom(t, Reflection.reflect(d, normal), depth, weight, b, ctx));
+                c = c.plusWeighted(bandWeight, raytraceFrom(t, Reflection.reflect(d, normal), false, depth, weight, b, ctx));
             } else {
                 ctx.counters.rays.refraction++;
-                c = c.plusWeighted(bandWeight, raytraceFrom(t, dir, depth, weight, b, ctx));
+                c = c.plusWeighted(bandWeight, raytraceFrom(t, dir, true, depth, weight, b, ctx));
             }
         }
         return c;
     }
 
-    /** raytrace(t, r): the colour seen from the point t along r, one bounce deeper; the ray starts off the surface. */
-    private Color raytraceFrom(ShadingPoint t, Vec3 r, int depth, double weight, int band, TraceContext ctx) {
+    /**
+     * raytrace(t, r): the colour seen from the point t along r, one bounce deeper; the ray starts off the surface, inside
+     * the media beyond it ({@code crossed}: a refracted ray) or the media it arrived in (a reflected one).
+     */
+    private Color raytraceFrom(ShadingPoint t, Vec3 r, boolean crossed, int depth, double weight, int band, TraceContext ctx) {
+        ctx.mediaCount[depth + 1] = crossed
+                ? Media.copy(ctx.mediaBeyond[depth], ctx.mediaBeyondCount[depth], ctx.media[depth + 1])
+                : Media.copy(ctx.media[depth], ctx.mediaCount[depth], ctx.media[depth + 1]);
         return raytrace(secondaryRays.spawn(t.point, t.pointError, t.geometricNormal, r), depth + 1, weight, band, ctx);
     }
 }

@@ -38,11 +38,15 @@ public record RenderMemory(long film, long flags, long image, long structures, l
         long pixels = (long) s.width() * s.height();
         boolean adaptive = s.antialiasing() == Antialiasing.ADAPTIVE && s.samplesPerPixel() > 1;
         long primitives = 0, mediaPrimitives = 0;
+        java.util.Set<viscomp.raytrace.material.Material> transparentMaterials = java.util.Collections
+                .newSetFromMap(new java.util.IdentityHashMap<>());
         for (SceneObject o : scene.objects()) {
             long n = o.shape().primitiveCount();
             primitives += n;
+            if (o.material().isTransparent()) transparentMaterials.add(o.material());
             if (o.material().isTransparent() && n > 1) mediaPrimitives += n;
         }
+        if (transparentMaterials.size() < 2) mediaPrimitives = 0; // Media searches for coincident surfaces only between media
         long perPrimitive = switch (options.accelerator()) {
             case NONE -> 0;
             case BVH -> BVH_BYTES_PER_PRIMITIVE;
@@ -51,7 +55,7 @@ public record RenderMemory(long film, long flags, long image, long structures, l
         int threads = Math.max(1, Math.min(options.threads(), s.height()));
         long mailbox = options.accelerator() == AcceleratorKind.KDTREE ? MAILBOX_BYTES_PER_PRIMITIVE * primitives : 0;
         return new RenderMemory(pixels * Film.BYTES_PER_PIXEL, adaptive ? (pixels + 7) / 8 : 0, pixels * Integer.BYTES,
-                perPrimitive * primitives + BVH_BYTES_PER_PRIMITIVE * mediaPrimitives, threads * (BYTES_PER_THREAD + mailbox));
+                perPrimitive * primitives + KDTREE_BYTES_PER_PRIMITIVE * mediaPrimitives, threads * (BYTES_PER_THREAD + mailbox));
     }
 
     /** This estimate with {@code bytes} more of the caller's own in {@link #structures}. */

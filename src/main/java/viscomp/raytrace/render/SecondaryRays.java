@@ -81,6 +81,16 @@ public final class SecondaryRays {
         return new Vec3(awayFrom(p.x(), distance * n.x()), awayFrom(p.y(), distance * n.y()), awayFrom(p.z(), distance * n.z()));
     }
 
+    /** The farthest {@link #spawn} moves an origin off its surface at {@code point} (coincident surfaces lie within it). */
+    public double offsetDistance(Vec3 point, double pointError) {
+        double e = Math.max(pointError, Rounding.gamma(16) * Rounding.maxAbs(point));
+        return switch (offset) {
+            case NONE -> e;
+            case FIXED_EPSILON -> Math.max(epsilon, e);
+            case ERROR_BOUND -> 2 * e * Math.sqrt(3);
+        };
+    }
+
     /** x + delta, rounded one more ulp in delta's direction, so rounding cannot take back part of the move. */
     private static double awayFrom(double x, double delta) {
         double moved = x + delta;

@@ -24,6 +24,8 @@ final class ShadingPoint {
     Vec3 geometricNormal;
     /** Whether the ray arrived on the side the surface's normal points to (for a closed shape: from outside). */
     boolean fromOutside;
+    /** At a transparent surface: the index of the medium the ray is in, and of the one beyond the surface ({@link Media}). */
+    double n1, n2;
 
     /**
      * Takes the normals of {@code surface} turned to face the incoming ray d: surfaces are lit from whichever side they

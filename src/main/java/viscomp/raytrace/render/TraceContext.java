@@ -23,6 +23,19 @@ public final class TraceContext {
     final LightSample lightSample = new LightSample();
     /** Distance travelled from the eye to the hit at each recursion level (for the ray cones of texture filtering). */
     final double[] pathLength;
+    /**
+     * The media a ray at each recursion level is inside, innermost last ({@link Media}): the indices of transparent
+     * scene objects it entered and has not left. Empty for a primary ray (the camera is in air).
+     */
+    final int[][] media;
+    final int[] mediaCount;
+    /** The media beyond the surface hit at each level: what a refracted ray from there is inside. */
+    final int[][] mediaBeyond;
+    final int[] mediaBeyondCount;
+    /** For the search for coincident surfaces (its tests are not the render's and are not counted). */
+    final Hit coincidentHit = new Hit();
+    final SurfacePoint coincidentSurface = new SurfacePoint();
+    final RayCounters uncounted = new RayCounters();
     /** The angle (radians) one pixel's sample spans: a ray cone's spread. 0 turns texture filtering by footprint off. */
     public double pixelSpread;
 
@@ -31,6 +44,10 @@ public final class TraceContext {
         surfaces = new SurfacePoint[maxDepth + 1];
         points = new ShadingPoint[maxDepth + 1];
         pathLength = new double[maxDepth + 1];
+        media = new int[maxDepth + 1][Media.MAX_NESTING];
+        mediaCount = new int[maxDepth + 1];
+        mediaBeyond = new int[maxDepth + 1][Media.MAX_NESTING];
+        mediaBeyondCount = new int[maxDepth + 1];
         for (int i = 0; i <= maxDepth; i++) {
             hits[i] = new Hit();
             surfaces[i] = new SurfacePoint();
