@@ -3,6 +3,7 @@ package viscomp.raytrace.render;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -13,6 +14,7 @@ import viscomp.raytrace.TestScenes;
 import viscomp.raytrace.TestScenes.AxisPlane;
 import viscomp.raytrace.TestScenes.AxisSquare;
 import viscomp.raytrace.accel.AcceleratorKind;
+import viscomp.raytrace.io.SceneReader;
 import viscomp.raytrace.accel.Accelerators;
 import viscomp.raytrace.geometry.Hit;
 import viscomp.raytrace.geometry.Shape;
@@ -161,6 +163,21 @@ class NestedMediaTest {
             assertEquals(expected[i][0], log.get(i).n1(), 0, "n1 at hit " + (i + 1));
             assertEquals(expected[i][1], log.get(i).n2(), 0, "n2 at hit " + (i + 1));
             assertEquals(i, log.get(i).depth(), "one recursion level a hit");
+        }
+    }
+
+    @Test
+    void inTheGlassOfWaterSceneARayPassesFromGlassStraightIntoWater() throws Exception {
+        // scenes/glass-of-water.yaml: the water's side is the glass's inner wall (radius 0.9), the same triangles.
+        Path file = Path.of("scenes/glass-of-water.yaml");
+        Scene scene = SceneReader.read(file);
+        List<Crossing> log = crossings(scene, new Ray(new Vec3(-3, 1.0, 0.2), new Vec3(1, 0, 0)));
+        List<Crossing> atInnerWall = log.stream().filter(c -> Math.abs(Math.hypot(c.point().x(), c.point().z()) - 0.9) < 0.005).toList(); // facets: within 0.002
+        assertTrue(!atInnerWall.isEmpty(), "the ray reaches the inner wall: " + log);
+        Crossing first = atInnerWall.get(0);
+        assertEquals(List.of(1.5, 1.333), List.of(first.n1(), first.n2()), "glass to water, no air between: " + log);
+        for (Crossing c : atInnerWall) {
+            assertTrue(c.n1() != 1 && c.n2() != 1, "no crossing at the inner wall involves air: " + c);
         }
     }
 
