@@ -14,6 +14,7 @@ public final class Benchmarks {
             MipFiltersBenchmark::new,
             RtAntialiasBenchmark::new,
             RtSpherePrecisionBenchmark::new,
+            RtFresnelBenchmark::new,
             ShadowMapsBenchmark::new,
             AccelBenchmark::new);
 

@@ -36,6 +36,14 @@ public final class Material {
 
     public static Builder builder(String name) { return new Builder(name); }
 
+    /** This material with its reflection and refraction weighted by {@code form} (for comparing the forms). */
+    public Material withFresnel(Fresnel.Form form) {
+        Builder b = builder(name).ambient(ambient).diffuse(diffuse).specular(specular).emission(emission).reflective(reflective)
+                .transparent(transparent).shininess(shininess).ior(ior).fresnel(form).texture(texture).bump(bump);
+        b.absorption = absorption;
+        return b.build();
+    }
+
     /** A grey diffuse material for shapes that name none. */
     public static final Material DEFAULT = builder("default").diffuse(Color.gray(0.8)).build();
 
