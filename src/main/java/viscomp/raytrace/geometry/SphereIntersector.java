@@ -94,8 +94,9 @@ public enum SphereIntersector {
         double l2 = l.dot(l);
         double r2 = radius * radius;
         boolean originOutside = l2 > r2;
-        // The slide's "if t_ca < 0, no intersection" holds only when P0 lies outside: from inside, the far root is ahead.
-        if (tca < 0 && originOutside) return Double.POSITIVE_INFINITY;
+        // The slide's "if t_ca < 0, no intersection" holds only when P0 lies outside (from inside, the far root is ahead)
+        // and only t > 0 is asked for: with tMin < 0 a sphere behind the origin is hit at negative t.
+        if (tca < 0 && originOutside && tMin >= 0) return Double.POSITIVE_INFINITY;
         double d2 = l2 - tca * tca; // d^2 = L^T L - t_ca^2
         if (d2 > r2) return Double.POSITIVE_INFINITY; // d > r: no intersection
         double thc = Math.sqrt(r2 - d2); // t_hc = sqrt(r^2 - d^2)
@@ -135,7 +136,7 @@ public enum SphereIntersector {
         // BEGIN SOLUTION
         // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-sphere) step 3: the two roots by the stable quadratic (precision-improved form)");
         double q = -(halfB + Math.copySign(Math.sqrt(discriminant), halfB));
-        if (q == 0) return Double.POSITIVE_INFINITY; // halfB = 0 and a tangent: P0 on the sphere, t = 0
+        if (q == 0) return 0 > tMin && 0 < tMax ? 0 : Double.POSITIVE_INFINITY; // halfB = 0, D = 0, so c = 0: t = 0 twice
         double t0 = c / q, t1 = q / a;
         double tNear = Math.min(t0, t1), tFar = Math.max(t0, t1);
         if (tNear > tMin && tNear < tMax) return tNear;

@@ -75,8 +75,9 @@ public final class WatertightTriangle {
         double invDet = 1 / det;
         double t = scaledT * invDet;
         if (!(t > tMin && t < hit.t)) return false;
-        // A t within its rounding error of 0 could be the surface the ray starts on (pbrt-v3's bound on t's error).
-        if (t <= errorOfT(ax1, ay1, bx1, by1, cx1, cy1, az2, bz2, cz2, u, v, w, invDet)) return false;
+        // A t within its rounding error of 0 could be the surface the ray starts on (pbrt-v3's bound on t's error); a
+        // caller that asks for t < 0 too (tMin < 0) wants it anyway.
+        if (tMin >= 0 && t <= errorOfT(ax1, ay1, bx1, by1, cx1, cy1, az2, bz2, cz2, u, v, w, invDet)) return false;
         hit.t = t;
         hit.u = v * invDet;
         hit.v = w * invDet;
