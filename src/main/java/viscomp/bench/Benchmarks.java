@@ -15,6 +15,7 @@ public final class Benchmarks {
             RtAntialiasBenchmark::new,
             RtSpherePrecisionBenchmark::new,
             RtFresnelBenchmark::new,
+            ReaderFuzzBenchmark::new,
             ShadowMapsBenchmark::new,
             AccelBenchmark::new);
 

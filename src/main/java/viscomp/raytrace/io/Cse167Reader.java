@@ -98,8 +98,10 @@ public final class Cse167Reader {
             } catch (IOException e) {
                 throw new BadInputException(file, line, "cannot read: " + e.getMessage(), e);
             }
-            if (width < 0) throw new BadInputException(file, 0, "no 'size width height' command");
-            if (camera == null) throw new BadInputException(file, 0, "no 'camera' command");
+            // A command that never came: the position is the end of the file, where it was still missing.
+            int end = Math.max(1, line);
+            if (width < 0) throw new BadInputException(file, end, "no 'size width height' command by the end of the file");
+            if (camera == null) throw new BadInputException(file, end, "no 'camera' command by the end of the file");
             try {
                 camera.validate(width, height);
             } catch (IllegalArgumentException e) {

@@ -42,6 +42,11 @@ final class OffReader {
         int vertices = MeshReaders.integer(counts[0], file, countsLine, "vertex count");
         int faces = MeshReaders.integer(counts[1], file, countsLine, "face count");
         if (vertices < 0 || faces < 0) throw new BadInputException(file, countsLine, "counts must not be negative");
+        // Each vertex and face takes a line: counts beyond the file's lines are wrong, and must not size an array.
+        if ((long) vertices + faces > lines.length) {
+            throw new BadInputException(file, countsLine,
+                    vertices + " vertices and " + faces + " faces cannot be in a file of " + lines.length + " lines");
+        }
         double[] positions = new double[3 * vertices];
         int v = 0;
         while (v < vertices) {
@@ -62,7 +67,7 @@ final class OffReader {
             if (p.length == 0) continue;
             int n = MeshReaders.integer(p[0], file, li, "corner count");
             if (n < 3) throw new BadInputException(file, li, "a face needs at least 3 corners, found " + n);
-            if (p.length < n + 1) throw new BadInputException(file, li, "the face lists " + (p.length - 1) + " indices, expected " + n);
+            if (p.length - 1 < n) throw new BadInputException(file, li, "the face lists " + (p.length - 1) + " indices, expected " + n);
             int[] face = new int[n];
             for (int k = 0; k < n; k++) {
                 face[k] = MeshReaders.integer(p[k + 1], file, li, "vertex index");

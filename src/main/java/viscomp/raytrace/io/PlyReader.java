@@ -75,6 +75,11 @@ final class PlyReader {
                     if (t.length < 3) throw new BadInputException(file, line, "element needs a name and a count");
                     long count = MeshReaders.integer(t[2], file, line, "element count");
                     if (count < 0) throw new BadInputException(file, line, "element count must not be negative");
+                    // Every record takes at least a byte: a larger count is wrong, and must not size an array.
+                    if (count > bytes.length) {
+                        throw new BadInputException(file, line,
+                                "element " + t[1] + " has " + count + " records, more than the file's " + bytes.length + " bytes");
+                    }
                     elements.add(new Element(t[1], count, line));
                 }
                 case "property" -> {
@@ -128,6 +133,8 @@ final class PlyReader {
                     if (prop.isList()) {
                         int count = (int) in.next(prop.listCountType);
                         if (count < 0) throw in.error("a negative list length");
+                        if (count > bytes.length)
+                            throw in.error("a list of " + count + " values, more than the file's " + bytes.length + " bytes");
                         if (p == faceList) faceCorners = new int[count];
                         for (int k = 0; k < count; k++) {
                             double value = in.next(prop.type);
@@ -274,8 +281,11 @@ final class PlyReader {
 
         @Override
         public BadInputException error(String problem) {
-            return new BadInputException(file, 0, "at byte " + buffer.position() + " of the binary data (offset " + start + "): "
-                    + problem);
+            // The file position first (what a hex viewer shows), then where that is in the data after the header.
+            int at = buffer.position();
+            return new BadInputException(file, 0,
+                    "at byte " + at + " of the file (byte " + (at - start) + " of the binary data, which starts after the "
+                            + start + "-byte header): " + problem);
         }
     }
 }

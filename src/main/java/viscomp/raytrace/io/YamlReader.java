@@ -18,7 +18,9 @@ public final class YamlReader {
     private static final YAMLFactory FACTORY = new YAMLFactory();
 
     public static YamlNode read(String file, Reader text) {
-        try (JsonParser p = FACTORY.createParser(text)) {
+        JsonParser p = null;
+        try {
+            p = FACTORY.createParser(text);
             JsonToken first = p.nextToken();
             if (first == null) {
                 throw new BadInputException(file, 1, "the file is empty; expected a scene (a map with camera, lights, shapes, ...)");
@@ -30,10 +32,20 @@ public final class YamlReader {
             return root;
         } catch (JsonProcessingException e) {
             JsonLocation at = e.getLocation();
+            // Some problems (a document nested too deep) carry no location: the parser's own says where it stopped.
+            if (at == null && p != null) at = p.currentLocation();
             String problem = e.getOriginalMessage().lines().findFirst().orElse("");
             throw new BadInputException(file, at == null ? 0 : line(at), "not valid YAML: " + problem, e);
         } catch (IOException e) {
             throw new BadInputException(file, 0, "cannot read: " + e.getMessage(), e);
+        } finally {
+            if (p != null) {
+                try {
+                    p.close();
+                } catch (IOException e) {
+                    // nothing was written; a reader that cannot close changes nothing
+                }
+            }
         }
     }
 
