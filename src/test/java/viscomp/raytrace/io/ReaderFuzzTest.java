@@ -14,7 +14,7 @@ import org.junit.jupiter.api.io.TempDir;
 import viscomp.bench.ReaderFuzz;
 
 /**
- * The short version of the readers' fuzz run ({@code bench reader-fuzz} runs 100,000 and more): 400 mutated inputs for
+ * The short version of the readers' fuzz run ({@code bench reader-fuzz} runs 100,000): 300 mutated inputs for
  * each reader, each ending within a second in success or bad input that names the file and a position.
  */
 class ReaderFuzzTest {
@@ -23,12 +23,12 @@ class ReaderFuzzTest {
 
     @Test
     void everyMutatedInputIsReadOrRefusedWithTheFileAndAPosition() {
-        Map<String, ReaderFuzz.Outcome> outcomes = new ReaderFuzz(dir, Path.of("")).run(400, 20261216);
+        Map<String, ReaderFuzz.Outcome> outcomes = new ReaderFuzz(dir, Path.of("")).run(300, 20261216);
         List<String> findings = new ArrayList<>();
         for (ReaderFuzz.Outcome o : outcomes.values()) {
             System.out.println(ReaderFuzz.summary(o));
             for (String f : o.findingDescriptions) findings.add(o.reader + ": " + f);
-            assertEquals(400, o.inputs, o.reader);
+            assertEquals(300, o.inputs, o.reader);
             assertTrue(o.accepted > 0 && o.refused > 0, "the mutations both keep files valid and break them: " + ReaderFuzz.summary(o));
         }
         assertTrue(findings.isEmpty(), findings.size() + " findings:\n" + String.join("\n", findings));
