@@ -16,6 +16,7 @@ public final class Benchmarks {
             RtSpherePrecisionBenchmark::new,
             RtFresnelBenchmark::new,
             ReaderFuzzBenchmark::new,
+            SoakBenchmark::new,
             ShadowMapsBenchmark::new,
             AccelBenchmark::new);
 

@@ -16,6 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
 import viscomp.cli.Main;
 
 /** The quick run of {@code bench rt-fresnel}: its files, and what its errors must say (never its times). */
+@Tag("instructor") // renders Whitted's scene: the students' steps in the skeleton
 @Tag("raytrace-recursion")
 class RtFresnelBenchmarkTest {
     @TempDir

@@ -16,6 +16,7 @@ import java.util.concurrent.TimeUnit;
 
 import javax.imageio.ImageIO;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -37,6 +38,7 @@ import viscomp.raytrace.scene.Scene;
  * one line (exit 2, no output file), and one whose estimate is close to the limit renders. The command-line cases run
  * in a JVM of their own with a fixed {@code -Xmx}, so they do not depend on the heap of the test run.
  */
+@Tag("instructor") // its renders need the students' camera step in the skeleton
 class RenderMemoryTest {
     @TempDir
     Path dir;
