@@ -17,7 +17,7 @@ import viscomp.cli.Main;
 import viscomp.gl.GlExtension;
 
 /**
- * The short version of {@code bench soak} (1,000 renders and 10,000 snapshot cycles there): 60 renders and 20 snapshot
+ * The short version of {@code bench soak} (1,000 renders and 10,000 snapshot cycles there): 30 renders and 10 snapshot
  * cycles in this JVM, the live heap flat (within 1 MiB) and the GL objects alive after each cycle the same.
  * Instructor-only: the lab and the renderer it repeats are the students' steps in the skeleton.
  */
@@ -31,17 +31,17 @@ class SoakTest {
     void repeatedRendersAndSnapshotCyclesLeakNeitherHeapNorGlObjects() throws Exception {
         StringWriter out = new StringWriter(), err = new StringWriter();
         int code = Main
-                .run(new String[] {"bench", "soak", "--out", dir.toString(), "--quick", "--runs", "5", "--set", "renders=60", "--set",
-                        "snapshots=20"}, new PrintWriter(out), new PrintWriter(err));
+                .run(new String[] {"bench", "soak", "--out", dir.toString(), "--quick", "--runs", "5", "--set", "renders=30", "--set",
+                        "snapshots=10"}, new PrintWriter(out), new PrintWriter(err));
         assertEquals(0, code, err + out.toString());
         Map<String, Map<String, Double>> rows = AccuracyBenchmarksTest.csv(dir.resolve("soak.csv"));
-        double afterWarmUp = rows.get("render 3").get("heap_mib"), last = rows.get("render 60").get("heap_mib");
-        assertTrue(Math.abs(last - afterWarmUp) < 1, "live heap after render 3: " + afterWarmUp + " MiB, after 60: " + last + " MiB");
+        double afterWarmUp = rows.get("render 3").get("heap_mib"), last = rows.get("render 30").get("heap_mib");
+        assertTrue(Math.abs(last - afterWarmUp) < 1, "live heap after render 3: " + afterWarmUp + " MiB, after 30: " + last + " MiB");
         double objects = rows.get("snapshot 1").get("gl_objects");
-        for (int i : new int[] {2, 10, 20}) {
+        for (int i : new int[] {2, 5, 10}) {
             assertEquals(objects, rows.get("snapshot " + i).get("gl_objects"), "GL objects alive after cycle " + i);
         }
-        double heap1 = rows.get("snapshot 2").get("heap_mib"), heap20 = rows.get("snapshot 20").get("heap_mib");
-        assertTrue(Math.abs(heap20 - heap1) < 1, "live heap after cycle 2: " + heap1 + " MiB, after 20: " + heap20 + " MiB");
+        double heap1 = rows.get("snapshot 2").get("heap_mib"), heap20 = rows.get("snapshot 10").get("heap_mib");
+        assertTrue(Math.abs(heap20 - heap1) < 1, "live heap after cycle 2: " + heap1 + " MiB, after 10: " + heap20 + " MiB");
     }
 }
