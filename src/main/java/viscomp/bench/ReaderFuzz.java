@@ -85,10 +85,16 @@ public final class ReaderFuzz {
 
     /** Runs {@code perReader} mutated inputs through every reader, from {@code seed}. */
     public Map<String, Outcome> run(int perReader, long seed) {
+        return run(perReader, seed, readers());
+    }
+
+    /** As {@link #run(int, long)} for the readers named (the same inputs as in a run of all). */
+    public Map<String, Outcome> run(int perReader, long seed, List<String> only) {
         Map<String, Outcome> outcomes = new LinkedHashMap<>();
         ExecutorService worker = newWorker();
         try {
             for (Target target : targets) {
+                if (!only.contains(target.name())) continue;
                 for (byte[] valid : target.seeds()) { // warm-up: the first read of each loads classes and is not the reader's own time
                     try {
                         Files.write(dir.resolve("input." + target.extension()), valid);

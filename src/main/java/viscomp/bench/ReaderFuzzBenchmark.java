@@ -37,7 +37,8 @@ public final class ReaderFuzzBenchmark implements Benchmark {
         }
         ReaderFuzz fuzz = new ReaderFuzz(dir, Path.of(""));
         long start = System.nanoTime();
-        Map<String, ReaderFuzz.Outcome> outcomes = fuzz.run(perReader, seed);
+        String only = context.parameter("readers", String.join(",", fuzz.readers()));
+        Map<String, ReaderFuzz.Outcome> outcomes = fuzz.run(perReader, seed, java.util.List.of(only.split(",")));
         double seconds = (System.nanoTime() - start) / 1e9;
         BenchResult.Builder result = BenchResult.builder(name(), "every reader fed mutated files", context)
                 .description(String.format(Locale.ROOT, "%d mutated inputs per reader (the first is the valid seed itself), seed %d, one "
@@ -47,7 +48,8 @@ public final class ReaderFuzzBenchmark implements Benchmark {
                         + "run took %.0f s.", perReader, seed, ReaderFuzz.LIMIT_MILLIS, ReaderFuzz.HANG_MILLIS, seconds))
                 .column("inputs", "inputs", 0).column("accepted", "accepted", 0).column("refused", "refused (file and position)", 0)
                 .column("findings", "findings", 0).column("slowest_ms", "slowest input, ms of CPU", 1)
-                .plot("outcomes", "reader-fuzz: median CPU time per input against findings", "slowest_ms", "findings", false, false);
+                .plot("", "reader-fuzz: the slowest input's CPU time against the findings, per reader", "slowest_ms", "findings", false,
+                        false);
         StringBuilder notes = new StringBuilder("Slowest input of each reader, and the findings (at most 5 a reader):\n\n");
         for (ReaderFuzz.Outcome o : outcomes.values()) {
             double[] ms = o.millis.stream().mapToDouble(Double::doubleValue).toArray();
@@ -57,6 +59,7 @@ public final class ReaderFuzzBenchmark implements Benchmark {
             for (String f : o.findingDescriptions) notes.append("\n  - ").append(f.replace("|", "\\|"));
             notes.append('\n');
             context.log().println(ReaderFuzz.summary(o));
+            for (String f : o.findingDescriptions) context.log().println("  finding: " + f);
         }
         result.note(notes.toString());
         return result.build();

@@ -97,7 +97,8 @@ final class PlyReader {
             }
             if (ended) break;
         }
-        if (!ended) throw new BadInputException(file, line, "the PLY header has no end_header");
+        if (bytes.length == 0) throw new BadInputException(file, 1, "the file is empty; expected a PLY header ('ply', ..., 'end_header')");
+        if (!ended) throw new BadInputException(file, Math.max(1, line), "the PLY header has no end_header");
         if (format == null) throw new BadInputException(file, line, "the PLY header has no format line");
         Element vertex = null, face = null;
         for (Element e : elements) {

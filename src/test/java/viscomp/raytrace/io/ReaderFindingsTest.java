@@ -49,6 +49,12 @@ class ReaderFindingsTest {
     }
 
     @Test
+    void anEmptyPlyFileIsBadInputAtLineOne() {
+        BadInputException e = assertThrows(BadInputException.class, () -> PlyReader.read("t.ply", new byte[0]));
+        assertTrue(e.getMessage().startsWith("t.ply:1: the file is empty"), e.getMessage());
+    }
+
+    @Test
     void anOffFaceOfTwoBillionCornersAndCountsBeyondTheFileAreBadInput() {
         String off = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2147483647 0 1 2\n";
         BadInputException e = assertThrows(BadInputException.class, () -> OffReader.read("t.off", off.getBytes(StandardCharsets.US_ASCII)));
