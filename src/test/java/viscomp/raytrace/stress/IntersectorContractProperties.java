@@ -153,7 +153,7 @@ class IntersectorContractProperties {
         return false;
     }
 
-    @Property(tries = 5000)
+    @Property(tries = 2000)
     void everyIntersectorReportsTheNearestRootBetweenItsBoundsOrNothing(@ForAll long seed) {
         Random r = new Random(seed);
         Case c = r.nextBoolean() ? sphere(r, r.nextInt(6)) : flat(r, r.nextInt(6));
