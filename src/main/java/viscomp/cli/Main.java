@@ -22,6 +22,7 @@ import viscomp.Stubs;
         DemoCommand.class,
         SnapshotCommand.class,
         RenderCommand.class,
+        ViewCommand.class,
         CompareCommand.class,
         BenchCommand.class,
         SkeletonCommand.class,
@@ -65,6 +66,8 @@ public final class Main implements java.util.concurrent.Callable<Integer> {
             }
             Optional<String> stub = Stubs.stubMessage(ex);
             if (stub.isPresent()) {
+                // Recorded too, so a test that ran this command in its JVM (Main.run) is not done yet, not failed.
+                Stubs.reached(stub.get());
                 err.println(NOT_DONE_YET + stub.get());
                 return FAILED;
             }

@@ -25,8 +25,8 @@ import viscomp.raytrace.scene.Scene;
 public final class Renderer {
     private Renderer() {}
 
-    /** Offsets the random streams of adaptive supersampling's second pass from the first's. */
-    private static final long SECOND_PASS = 0x5EC0_4D_9A55L;
+    /** Offsets the random streams of adaptive supersampling's second pass from the first's (also {@link ProgressiveRender}'s). */
+    static final long SECOND_PASS = 0x5EC0_4D_9A55L;
 
     /**
      * @param rowsDone called (from any thread) with the number of rows finished so far; may be null
@@ -127,7 +127,7 @@ public final class Renderer {
         return new Color(r / n, g / n, b / n);
     }
 
-    private static boolean differsFromNeighbour(Film f, int x, int y, double threshold) {
+    static boolean differsFromNeighbour(Film f, int x, int y, double threshold) {
         Color c = f.get(x, y);
         for (int dy = -1; dy <= 1; dy++) {
             for (int dx = -1; dx <= 1; dx++) {
@@ -140,19 +140,43 @@ public final class Renderer {
         return false;
     }
 
-    private interface RowJob {
+    static Film copy(Film f) {
+        Film c = new Film(f.width(), f.height());
+        for (int y = 0; y < f.height(); y++) for (int x = 0; x < f.width(); x++) c.set(x, y, f.get(x, y));
+        return c;
+    }
+
+    /** The rows 0 .. rows - 1 in bit-reversed order (0, 1/2, 1/4, 3/4, 1/8, ... of the height): spread from the start. */
+    static int[] rowOrder(int rows) {
+        int bits = 32 - Integer.numberOfLeadingZeros(Math.max(1, rows - 1));
+        int[] order = new int[rows];
+        int k = 0;
+        for (int i = 0; k < rows; i++) {
+            int row = bits == 0 ? 0 : Integer.reverse(i) >>> (32 - bits);
+            if (row < rows) order[k++] = row;
+        }
+        return order;
+    }
+
+    interface RowJob {
         void render(int y, TraceContext ctx);
     }
 
-    /** Runs {@code job} for every row on the contexts' threads (one thread per context), rows handed out in order. */
-    private static void parallelRows(List<TraceContext> contexts, int rows, RowJob job) {
+    /**
+     * Runs {@code job} for every row on the contexts' threads (one thread per context), rows handed out in
+     * {@link #rowOrder}: a fresh JVM's compiler profiles the hot loops on rows from all over the image, not only on the
+     * top rows' rays (which all go up and mostly miss), whose one-sided branches it would otherwise compile away and
+     * have to recompile further down (measured: docs/acceleration.md, "Warm-up"). Each pixel is independent of the order.
+     */
+    static void parallelRows(List<TraceContext> contexts, int rows, RowJob job) {
+        int[] order = rowOrder(rows);
         AtomicInteger next = new AtomicInteger();
         List<Thread> workers = new ArrayList<>();
         RuntimeException[] failure = new RuntimeException[1];
         for (TraceContext ctx : contexts) {
             Runnable work = () -> {
                 try {
-                    for (int y; (y = next.getAndIncrement()) < rows;) job.render(y, ctx);
+                    for (int i; (i = next.getAndIncrement()) < rows;) job.render(order[i], ctx);
                 } catch (RuntimeException | Error e) {
                     synchronized (failure) {
                         if (failure[0] == null) failure[0] = e instanceof RuntimeException re ? re : new IllegalStateException(e);
