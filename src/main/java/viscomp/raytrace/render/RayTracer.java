@@ -97,7 +97,7 @@ public final class RayTracer {
         Material m = t.material;
         if (m.isTransparent()) {
             cross(ray, hit, t, depth, band, ctx);
-            if (t.n1 == t.n2 && m.isOnlyTransparent() && passedThrough < MAX_PASS_THROUGH) {
+            if (t.n1 == t.n2 && m.isOnlyTransparent() && settings.refraction() && passedThrough < MAX_PASS_THROUGH) {
                 // Two media of the same index meet here: no surface at all. The ray goes on, one level no deeper.
                 Ray beyond = secondaryRays.spawn(t.point, t.pointError, t.geometricNormal, t.direction);
                 double travelled = hit.t;
