@@ -14,6 +14,9 @@ public final class Benchmarks {
             MipFiltersBenchmark::new,
             RtAntialiasBenchmark::new,
             RtSpherePrecisionBenchmark::new,
+            RtFresnelBenchmark::new,
+            ReaderFuzzBenchmark::new,
+            SoakBenchmark::new,
             ShadowMapsBenchmark::new,
             AccelBenchmark::new);
 

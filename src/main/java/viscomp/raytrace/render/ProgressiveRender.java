@@ -49,7 +49,7 @@ public final class ProgressiveRender {
         this.buildMillis = buildMillis;
         this.threads = Math.max(1, threads);
         RenderSettings s = scene.settings();
-        this.film = new Film(s.width(), s.height());
+        this.film = new Film(s.width(), s.height(), s.encoding(), s.quantization());
         // The picture before this one stays on screen until each of its pixels is traced again.
         if (previous != null && previous.width() == s.width() && previous.height() == s.height()) {
             for (int y = 0; y < s.height(); y++) for (int x = 0; x < s.width(); x++) film.set(x, y, previous.get(x, y));
@@ -65,6 +65,10 @@ public final class ProgressiveRender {
      * @param previous the picture shown so far (kept until overwritten), or null
      */
     public static ProgressiveRender start(Scene scene, Accelerator accelerator, double buildMillis, int threads, Film previous) {
+        // Memory known before it is spent (RenderMemory): the structure is built already; the picture shown so far stays too.
+        long shown = previous == null ? 0 : (long) previous.width() * previous.height() * Film.BYTES_PER_PIXEL;
+        RenderMemory.of(scene, new RenderOptions(Math.max(1, threads), viscomp.raytrace.accel.AcceleratorKind.NONE)).plus(shown)
+                .require(scene);
         ProgressiveRender r = new ProgressiveRender(scene, accelerator, buildMillis, threads, previous);
         Thread t = new Thread(r::run, "raytrace-refine");
         t.setDaemon(true);
