@@ -19,6 +19,7 @@ import com.jogamp.opengl.GL3;
 
 import viscomp.gl.GlExtension;
 import viscomp.gl.GlThread;
+import viscomp.testing.Diagnostics;
 
 /**
  * The level of detail: where the specification leaves the implementation room. λ from derivatives is
@@ -47,7 +48,7 @@ class GlLevelOfDetailTest {
     @AfterAll
     void printSummary(GlThread gl) {
         gl.call(g -> { g.glDeleteProgram(program); return null; });
-        System.out.println("GL versus CPU, level of detail:");
+        Diagnostics.out().println("GL versus CPU, level of detail:");
         summary.forEach(System.out::println);
     }
 

@@ -20,6 +20,7 @@ import com.jogamp.opengl.GL3;
 
 import viscomp.gl.GlExtension;
 import viscomp.gl.GlThread;
+import viscomp.testing.Diagnostics;
 
 /**
  * The CPU sampler against Mesa's llvmpipe, for every wrap mode and every filter, with λ pinned by
@@ -55,7 +56,7 @@ class GlSamplerAgreementTest {
     @AfterAll
     void printSummary(GlThread gl) {
         gl.call(g -> { g.glDeleteProgram(program); return null; });
-        System.out.println("GL versus CPU, textureLod (max difference over all probes, in 1/255):");
+        Diagnostics.out().println("GL versus CPU, textureLod (max difference over all probes, in 1/255):");
         summary.forEach(System.out::println);
     }
 

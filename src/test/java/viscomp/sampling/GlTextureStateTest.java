@@ -30,6 +30,7 @@ import com.jogamp.opengl.util.texture.TextureIO;
 import viscomp.gl.GlExtension;
 import viscomp.gl.GlThread;
 import viscomp.testing.Images;
+import viscomp.testing.Diagnostics;
 
 /**
  * The rest of the texture state against the real GL: sRGB decoding, the LOD bias and range, how
@@ -53,7 +54,7 @@ class GlTextureStateTest {
     @AfterAll
     void printSummary(GlThread gl) {
         gl.call(g -> { g.glDeleteProgram(program); return null; });
-        System.out.println("GL versus CPU, texture state:");
+        Diagnostics.out().println("GL versus CPU, texture state:");
         summary.forEach(System.out::println);
     }
 

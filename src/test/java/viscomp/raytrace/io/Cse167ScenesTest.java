@@ -29,6 +29,7 @@ import viscomp.raytrace.render.TraceContext;
 import viscomp.raytrace.scene.RenderSettings;
 import viscomp.raytrace.scene.Scene;
 import viscomp.testing.Images;
+import viscomp.testing.Diagnostics;
 
 /**
  * The CSE167 course's scenes against that course's own images, read in place from ../shared/data/cse167
@@ -99,7 +100,7 @@ class Cse167ScenesTest {
         }
         // Scaled to the whole image when only every n-th row was rendered.
         long hotEstimate = (long) hot * stride;
-        System.out.printf("CSE167 %s: %d hot pixels (> %d/255) of %d checked%s%n", name, hot, HOT_THRESHOLD, checked,
+        Diagnostics.out().printf("CSE167 %s: %d hot pixels (> %d/255) of %d checked%s%n", name, hot, HOT_THRESHOLD, checked,
                 stride > 1 ? " on every " + stride + "th row (brute force; about " + hotEstimate + " for the whole image)" : "");
         if (hotEstimate > MAX_HOT_PIXELS) Images.writeFailure("cse167-" + name, expected, actual, diff);
         assertTrue(hotEstimate <= MAX_HOT_PIXELS, name + ": " + hot + " pixels differ from the course grader's image by more than "
@@ -158,7 +159,8 @@ class Cse167ScenesTest {
         }
         double mean = sum / (double) (expected.getWidth() * expected.getHeight());
         int pixels = expected.getWidth() * expected.getHeight();
-        System.out.printf("CSE167 handout %s: mean difference %.2f/255, %d pixels more than 64/255 off (JPEG reference)%n", name, mean,
+        Diagnostics.out().printf("CSE167 handout %s: mean difference %.2f/255, %d pixels more than 64/255 off (JPEG reference)%n", name,
+                mean,
                 far);
         if (mean >= 3 || far > pixels / 100) Images.writeFailure("cse167-" + name, expected, actual, null);
         assertTrue(mean < 3, name + ": the mean difference from the handout JPEG is " + mean + "/255 (JPEG error alone stays under 3)");

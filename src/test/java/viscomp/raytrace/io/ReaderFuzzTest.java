@@ -12,6 +12,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import viscomp.bench.ReaderFuzz;
+import viscomp.testing.Diagnostics;
 
 /**
  * The short version of the readers' fuzz run ({@code bench reader-fuzz} runs 100,000): 300 mutated inputs for
@@ -26,7 +27,7 @@ class ReaderFuzzTest {
         Map<String, ReaderFuzz.Outcome> outcomes = new ReaderFuzz(dir, Path.of("")).run(300, 20261216);
         List<String> findings = new ArrayList<>();
         for (ReaderFuzz.Outcome o : outcomes.values()) {
-            System.out.println(ReaderFuzz.summary(o));
+            Diagnostics.out().println(ReaderFuzz.summary(o));
             for (String f : o.findingDescriptions) findings.add(o.reader + ": " + f);
             assertEquals(300, o.inputs, o.reader);
             assertTrue(o.accepted > 0 && o.refused > 0, "the mutations both keep files valid and break them: " + ReaderFuzz.summary(o));

@@ -16,6 +16,7 @@ import viscomp.raytrace.geometry.TriangleIntersector;
 import viscomp.raytrace.geometry.TriangleMesh;
 import viscomp.raytrace.math.Vec3;
 import viscomp.raytrace.scene.OriginOffset;
+import viscomp.testing.Diagnostics;
 
 /**
  * The re-intersection experiment with a fixed seed for every pairing of triangle test and origin offset, so the
@@ -67,7 +68,7 @@ class ReintersectionTest {
                 if (offset == OriginOffset.NONE) unprotected += total.selfHits();
             }
         }
-        System.out.print(table);
+        Diagnostics.out().print(table);
         assertEquals(0, robust, "self-hits with the error-bound offset\n" + table);
         assertTrue(unprotected > 0, "without an offset some rays are expected to hit their own sphere\n" + table);
     }
@@ -81,7 +82,7 @@ class ReintersectionTest {
             all.get(test).forEach((offset, c) -> table.append(String.format(Locale.ROOT, "  %-16s %-14s %8d of %8d%n",
                     test.id(), offset.id(), c.selfHits(), c.spawned())));
         }
-        System.out.print(table);
+        Diagnostics.out().print(table);
         SelfIntersection.Count robust = all.get(TriangleIntersector.WATERTIGHT).get(OriginOffset.ERROR_BOUND);
         assertTrue(robust.spawned() > TRIANGLES * SPAWNS / 2, "most first rays must hit their triangle: " + robust);
         assertEquals(0, robust.selfHits(), "self-hits with the watertight test and the error-bound offset\n" + table);

@@ -33,6 +33,7 @@ import viscomp.raytrace.scene.OriginOffset;
 import viscomp.raytrace.scene.RenderKey;
 import viscomp.raytrace.scene.RenderSettings;
 import viscomp.raytrace.scene.Scene;
+import viscomp.testing.Diagnostics;
 
 /**
  * Shadow acne and light leaks across scales: the same scene (a floor, a sphere resting on it, a point light
@@ -136,7 +137,7 @@ class ShadowAcneTest {
             robust += leaks[OriginOffset.ERROR_BOUND.ordinal()];
             if (s <= 1) fixedAtSmallScales += leaks[OriginOffset.FIXED_EPSILON.ordinal()];
         }
-        System.out.print(table);
+        Diagnostics.out().print(table);
         assertEquals(0, robust, "probes under the sheet that see light, with the error-bound offset\n" + table);
         assertTrue(fixedAtSmallScales > 0, "the fixed epsilon (1e-6) is expected to leak light where the gap is thinner than it\n" + table);
     }
@@ -167,7 +168,7 @@ class ShadowAcneTest {
                 if (offset == OriginOffset.NONE) unprotectedAcne += c.acne();
             }
         }
-        System.out.print(table);
+        Diagnostics.out().print(table);
         assertTrue(checked > SCALES.length * W * H / 2, "most pixels must be decidable\n" + table);
         assertEquals(0, robustAcne, "acne pixels with the error-bound offset\n" + table);
         assertEquals(0, robustLeaks, "light-leak pixels with the error-bound offset\n" + table);

@@ -19,6 +19,7 @@ import viscomp.raytrace.geometry.Hit;
 import viscomp.raytrace.geometry.TriangleIntersector;
 import viscomp.raytrace.math.Ray;
 import viscomp.raytrace.math.Vec3;
+import viscomp.testing.Diagnostics;
 
 /**
  * Rays from inside a closed mesh, aimed exactly at its vertices and at points on its edges (where the rounding
@@ -101,7 +102,7 @@ class WatertightnessTest {
         long rays = (long) icosphere.origins().size() * icosphere.targets().size();
         long watertight = leaks(icosphere, TriangleIntersector.WATERTIGHT);
         long mollerTrumbore = leaks(icosphere, TriangleIntersector.MOLLER_TRUMBORE);
-        System.out.printf(Locale.ROOT,
+        Diagnostics.out().printf(Locale.ROOT,
                 "watertightness, %s (%d triangles): %d rays at vertices and edges; leaks: watertight %d, Moller-Trumbore %d%n",
                 icosphere.mesh().name(), icosphere.mesh().triangleCount(), rays, watertight, mollerTrumbore);
         assertEquals(0, watertight, "rays from inside the icosphere that hit nothing with the watertight test (of " + rays + ")");
@@ -115,7 +116,7 @@ class WatertightnessTest {
         long rays = (long) bunny.origins().size() * bunny.targets().size();
         long watertight = leaks(bunny, TriangleIntersector.WATERTIGHT);
         long mollerTrumbore = leaks(bunny, TriangleIntersector.MOLLER_TRUMBORE);
-        System.out.printf(Locale.ROOT,
+        Diagnostics.out().printf(Locale.ROOT,
                 "watertightness, %s (%d triangles): %d rays at vertices and edges; leaks: watertight %d, Moller-Trumbore %d%n",
                 bunny.mesh().name(), bunny.mesh().triangleCount(), rays, watertight, mollerTrumbore);
         assertEquals(0, watertight, "rays from inside the bunny that hit nothing with the watertight test (of " + rays + ")");
