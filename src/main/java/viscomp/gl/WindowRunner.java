@@ -273,9 +273,10 @@ public final class WindowRunner {
                 screenshots.execute(() -> screenshotWriter.accept(image));
             }
             drawable.swapBuffers();
-            if (fresh) framesShown.incrementAndGet();
             String title = titleOfShown();
             if (!title.equals(window.getTitle())) window.setTitle(title);
+            // Counted last: whoever waits for a frame (awaitFrames) then also sees the title that goes with it.
+            if (fresh) framesShown.incrementAndGet();
         }
 
         private void upload(GL3 gl, FrameLoop.Frameset fs) {

@@ -43,9 +43,9 @@ class DemoWindowTest {
                     // the lab draws on its own thread: the frame being drawn and the one after it may predate the key
                     assertTrue(demo.awaitFrames(3, FRAME_WAIT), lab.name() + ": frames after Space");
                     LabMode expected = lab.modes().get(i % lab.modes().size());
-                    assertTrue(demo.title().contains(" - " + expected.id() + " ("),
+                    assertTrue(titleShows(demo, " - " + expected.id() + " ("),
                             lab.name() + ": after " + i + " presses of Space the title names mode " + expected.id()
-                                    + ", but it is: " + demo.title());
+                                    + ", but it is: " + demo.title() + "");
                 }
                 for (LabKey key : lab.keys()) {
                     demo.press((short) 0, key.key());
@@ -53,7 +53,7 @@ class DemoWindowTest {
                 }
                 demo.press(KeyEvent.VK_LEFT, '\0');
                 assertTrue(demo.awaitFrames(3, FRAME_WAIT), lab.name() + ": frames after Left");
-                assertTrue(demo.title().contains(" - " + lab.modes().get(lab.modes().size() - 1).id() + " ("),
+                assertTrue(titleShows(demo, " - " + lab.modes().get(lab.modes().size() - 1).id() + " ("),
                         lab.name() + ": Left from the first mode goes to the last: " + demo.title());
                 demo.press((short) 0, 'p');
                 assertTrue(demo.awaitFrames(3, FRAME_WAIT), lab.name() + ": frames after P");
@@ -67,5 +67,18 @@ class DemoWindowTest {
             assertEquals(160, shot.getWidth(), lab.name() + ": screenshot width");
             assertEquals(120, shot.getHeight(), lab.name() + ": screenshot height");
         }
+    }
+
+    /**
+     * Whether the title names {@code text} within FRAME_WAIT: the frames counted after a key may include ones drawn before
+     * the lab took it (its own thread), so the title is waited for, not read after a fixed number of frames.
+     */
+    static boolean titleShows(WindowRunner.Demo demo, String text) throws InterruptedException {
+        long deadline = System.nanoTime() + FRAME_WAIT.toNanos();
+        while (!demo.title().contains(text)) {
+            if (System.nanoTime() > deadline) return false;
+            Thread.sleep(10);
+        }
+        return true;
     }
 }
