@@ -13,6 +13,7 @@ import java.io.PrintStream;
 import java.time.Duration;
 import java.util.concurrent.atomic.AtomicReference;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.extension.ExtendWith;
@@ -22,8 +23,10 @@ import viscomp.texture.Labs;
 /**
  * The instructor's path through every lab, in a real NEWT window (under Xvfb in CI): open the demo,
  * Space through every mode, press each of the lab's own keys, take a screenshot with P, quit with Esc.
- * The keys go through the same handler the keyboard uses.
+ * The keys go through the same handler the keyboard uses. Instructor-only: it checks the kit's demo harness, not a
+ * lab step, and was a third of the skeleton's suite (24 of 72 s).
  */
+@Tag("instructor")
 @ExtendWith(GlExtension.class)
 class DemoWindowTest {
     static final Duration FRAME_WAIT = Duration.ofSeconds(20);

@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -18,6 +19,8 @@ import viscomp.testing.Diagnostics;
  * The short version of the readers' fuzz run ({@code bench reader-fuzz} runs 100,000): 300 mutated inputs for
  * each reader, each ending within a second in success or bad input that names the file and a position.
  */
+// Instructor-only: the kit's readers, which students do not write.
+@Tag("instructor")
 class ReaderFuzzTest {
     @TempDir
     Path dir;
