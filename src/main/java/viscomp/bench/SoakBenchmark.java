@@ -53,7 +53,7 @@ public final class SoakBenchmark implements Benchmark {
         List<double[]> renderCurve = new ArrayList<>(), snapshotCurve = new ArrayList<>();
         BenchResult.Builder result = BenchResult.builder(name(), "live heap and GL objects over repeated work", context)
                 .column("iteration", "iteration", 0).column("heap_mib", "live heap after a collection, MiB", 1)
-                .column("gl_objects", "GL objects alive (snapshots)", 0)
+                .column("gl_objects", "GL objects alive (snapshots)", 0).column("newest_name", "newest GL name handed out", 0)
                 .plot("heap", "soak: live heap against the iteration", "iteration", "heap_mib", false, false);
         int every = Math.max(1, renders / SAMPLES);
         double[] blockMillis = new double[every];
@@ -66,7 +66,7 @@ public final class SoakBenchmark implements Benchmark {
                 renderCurve.add(new double[] {i, heap});
                 result.row(String.format(Locale.ROOT, "render %d", i), Timing.of(java.util.Arrays.copyOf(blockMillis, i == 1 ? 1 : every)),
                         i,
-                        heap, Double.NaN);
+                        heap, Double.NaN, Double.NaN);
                 context.log().printf(Locale.ROOT, "  render %5d: live heap %.1f MiB%n", i, heap);
             }
         }
@@ -83,13 +83,14 @@ public final class SoakBenchmark implements Benchmark {
                     millis[(i - 1) % everySnapshot] = (System.nanoTime() - start) / 1e6;
                     if (i % everySnapshot == 0 || i == 1) {
                         int objects = gl.call(g -> LiveObjects.count(g).total()) - base;
+                        int newest = gl.call(LiveObjects::newestName);
                         double heap = liveHeapMiB();
-                        snapshotCurve.add(new double[] {i, heap, objects});
+                        snapshotCurve.add(new double[] {i, heap, objects, newest});
                         result.row(String.format(Locale.ROOT, "snapshot %d", i),
-                                Timing.of(java.util.Arrays.copyOf(millis, i == 1 ? 1 : everySnapshot)), i, heap, objects);
-                        context.log().printf(Locale.ROOT, "  snapshot %5d: live heap %.1f MiB, %d GL objects beyond the context's own%n", i,
-                                heap,
-                                objects);
+                                Timing.of(java.util.Arrays.copyOf(millis, i == 1 ? 1 : everySnapshot)), i, heap, objects, newest);
+                        context.log().printf(Locale.ROOT,
+                                "  snapshot %5d: live heap %.1f MiB, %d GL objects beyond the context's own, newest name %d%n", i, heap,
+                                objects, newest);
                     }
                 }
             }
@@ -99,8 +100,10 @@ public final class SoakBenchmark implements Benchmark {
         result.description(String.format(Locale.ROOT,
                 "%d renders of %s at 64 x 48 (one thread, BVH), then %d snapshot cycles (init, one frame, "
                         + "read back, dispose) of a lab at 32 x 32 on one GL thread; every %d-th iteration the live heap after System.gc() and "
-                        + "the GL objects alive (glIs* over names 1..%d, less those alive before the first cycle). millis: the median time of "
-                        + "one render or cycle in the block before the sample.%s",
+                        + "the GL objects alive (glIs* over every name up to the newest the driver hands out, at least 1..%d, less those "
+                        + "alive before the first cycle), and that newest name (Mesa does not reuse deleted names unless driconf's "
+                        + "force_gl_names_reuse is set; JOGL's buffer tracker keeps an entry for every buffer name it saw deleted). millis: "
+                        + "the median time of one render or cycle in the block before the sample.%s",
                 renders, scene.name(), snapshots, every, LiveObjects.NAME_LIMIT, glNote));
         result.note(drift("renders", renderCurve) + "\n\n" + drift("snapshots", snapshotCurve));
         result.chart("", r -> chart(renderCurve, snapshotCurve));
@@ -115,6 +118,9 @@ public final class SoakBenchmark implements Benchmark {
         if (curve.get(0).length > 2) {
             double lo = curve.stream().mapToDouble(p -> p[2]).min().orElse(0), hi = curve.stream().mapToDouble(p -> p[2]).max().orElse(0);
             gl = String.format(Locale.ROOT, "; GL objects alive after a cycle: %.0f to %.0f", lo, hi);
+            double names = curve.get(curve.size() - 1)[3] - curve.get(1)[3];
+            if (names > 0) gl += String.format(Locale.ROOT, "; %.0f new GL names meanwhile, %.1f bytes of heap per new name", names,
+                    (last - first) * (1 << 20) / names);
         }
         return String.format(Locale.ROOT, "%s: live heap %.1f MiB after iteration %.0f, %.1f MiB after %.0f (%+.1f MiB)%s", what, first,
                 curve.get(1)[0], last, curve.get(curve.size() - 1)[0], last - first, gl);

@@ -4,13 +4,18 @@ import com.jogamp.opengl.GL3;
 
 /**
  * Counts the GL objects alive in the current context, asking the driver itself ({@code glIsTexture},
- * {@code glIsBuffer}, ...) for every name up to a limit. Tests use it to show that a lab's dispose
- * deletes everything its init made.
+ * {@code glIsBuffer}, ...) for every name up to the newest one it hands out. Tests use it to show that a lab's
+ * dispose deletes everything its init made; {@code bench soak} to show that thousands of cycles leave nothing.
+ *
+ * <p>Mesa hands out names in increasing order and does not reuse deleted ones (unless told to, driconf's
+ * {@code force_gl_names_reuse}): a context that made and deleted many objects has its live ones far above the
+ * first few thousand names (a snapshot cycle of a lab takes one buffer name, one texture name and three program
+ * and shader names), so the scan goes up to the newest name, found by making one object of each kind.
  */
 public final class LiveObjects {
     private LiveObjects() {}
 
-    /** Names are small integers handed out in order by Mesa; 4096 covers any lab many times over. */
+    /** The scan covers at least names 1 to 4096, even where a driver reuses names (then the newest may be small). */
     public static final int NAME_LIMIT = 4096;
 
     public record Count(int textures, int buffers, int vertexArrays, int programs, int shaders,
@@ -22,7 +27,8 @@ public final class LiveObjects {
 
     public static Count count(GL3 gl) {
         int tex = 0, buf = 0, vao = 0, prog = 0, sh = 0, fbo = 0, rbo = 0;
-        for (int name = 1; name <= NAME_LIMIT; name++) {
+        int limit = Math.max(NAME_LIMIT, newestName(gl));
+        for (int name = 1; name <= limit; name++) {
             if (gl.glIsTexture(name)) tex++;
             if (gl.glIsBuffer(name)) buf++;
             if (gl.glIsVertexArray(name)) vao++;
@@ -33,5 +39,36 @@ public final class LiveObjects {
         }
         GlCheck.drain(gl);
         return new Count(tex, buf, vao, prog, sh, fbo, rbo);
+    }
+
+    /**
+     * The largest name the driver hands out now, over the kinds counted: one texture, buffer, vertex array,
+     * framebuffer, renderbuffer, program and shader made and deleted again. Where names are handed out in
+     * increasing order (Mesa), every live object's name is below it.
+     */
+    public static int newestName(GL3 gl) {
+        int[] one = new int[1];
+        int newest = 0;
+        gl.glGenTextures(1, one, 0);
+        newest = Math.max(newest, one[0]);
+        gl.glDeleteTextures(1, one, 0);
+        gl.glGenBuffers(1, one, 0);
+        newest = Math.max(newest, one[0]);
+        gl.glDeleteBuffers(1, one, 0);
+        gl.glGenVertexArrays(1, one, 0);
+        newest = Math.max(newest, one[0]);
+        gl.glDeleteVertexArrays(1, one, 0);
+        gl.glGenFramebuffers(1, one, 0);
+        newest = Math.max(newest, one[0]);
+        gl.glDeleteFramebuffers(1, one, 0);
+        gl.glGenRenderbuffers(1, one, 0);
+        newest = Math.max(newest, one[0]);
+        gl.glDeleteRenderbuffers(1, one, 0);
+        int program = gl.glCreateProgram(), shader = gl.glCreateShader(GL3.GL_VERTEX_SHADER);
+        newest = Math.max(newest, Math.max(program, shader));
+        gl.glDeleteProgram(program);
+        gl.glDeleteShader(shader);
+        GlCheck.drain(gl);
+        return newest;
     }
 }

@@ -105,6 +105,27 @@ class GlHarnessTest {
     }
 
     @Test
+    void liveObjectCountSeesAnUndeletedTextureWhoseNameIsBeyondTheFirstFewThousand(GlThread gl) {
+        // A long-lived context (the test suite's, bench soak's) hands out names far above the first thousands:
+        // Mesa does not reuse deleted names. A leak there must still be seen.
+        int[] counts = gl.call(g -> {
+            int[] many = new int[LiveObjects.NAME_LIMIT + 100];
+            g.glGenTextures(many.length, many, 0);
+            g.glDeleteTextures(many.length, many, 0);
+            int before = LiveObjects.count(g).textures();
+            int[] id = new int[1];
+            g.glGenTextures(1, id, 0);
+            g.glBindTexture(GL3.GL_TEXTURE_2D, id[0]);
+            int during = LiveObjects.count(g).textures();
+            g.glDeleteTextures(1, id, 0);
+            return new int[] {before, during, id[0]};
+        });
+        org.junit.jupiter.api.Assumptions.assumeTrue(counts[2] > LiveObjects.NAME_LIMIT,
+                "this driver reused a deleted name (" + counts[2] + "): nothing beyond the first names to see");
+        assertEquals(counts[0] + 1, counts[1], "texture " + counts[2] + " is alive");
+    }
+
+    @Test
     void everyLabHasModesWithKebabCaseNames() {
         for (GlLab<?> lab : Labs.all()) {
             List<? extends LabMode> modes = lab.modes();
