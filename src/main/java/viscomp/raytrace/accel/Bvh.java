@@ -72,11 +72,14 @@ public final class Bvh implements Accelerator {
     }
 
     /**
-     * The slab test: does the ray P0 + tV meet the box {@code boxes[o .. o + 5]} (min x, y, z, max x, y, z) for
-     * some t with tMin <= t <= tMax? The box is the overlap of three slabs, each the space between two parallel
-     * planes; the ray is inside the x slab for t between (min_x - P0_x) / V_x and (max_x - P0_x) / V_x (the
-     * nearer of the two first), and likewise for y and z. It meets the box where all three intervals and
-     * [tMin, tMax] overlap: from the largest entry to the smallest exit.
+     * The slab test: where does the ray P0 + tV enter the box {@code boxes[o .. o + 5]} (min x, y, z, max x, y, z),
+     * if it meets it for some t with tMin <= t <= tMax? The box is the overlap of three slabs, each the space
+     * between two parallel planes; the ray is inside the x slab for t between (min_x - P0_x) / V_x and
+     * (max_x - P0_x) / V_x (the nearer of the two first), and likewise for y and z. It meets the box where all
+     * three intervals and [tMin, tMax] overlap: from the largest entry to the smallest exit. Returns that
+     * largest entry (tMin when the ray starts inside the box), or {@code Double.POSITIVE_INFINITY} when the
+     * intervals do not overlap (a miss). The traversal visits the nearer of two children first and skips a
+     * postponed child once a hit closer than its entry is found.
      *
      * <p>The caller passes 1 / V per axis (infinite for a zero component: then the interval is all t, or none,
      * as the origin is inside the slab or not). Conservative bounds: each far distance is widened by
@@ -87,10 +90,10 @@ public final class Bvh implements Accelerator {
      * an unsure case counts as a hit. Callers have tMin >= 0, so a negative far distance is a box behind the
      * ray whether widened or not.
      */
-    static boolean slabTest(float[] boxes, int o, double ox, double oy, double oz, double invDx, double invDy, double invDz,
+    static double slabEntry(float[] boxes, int o, double ox, double oy, double oz, double invDx, double invDy, double invDz,
             double tMin, double tMax) {
         // BEGIN SOLUTION
-        // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-bvh) step 1: the slab test: where the ray enters and leaves each axis' slab, and whether those intervals and [tMin, tMax] overlap");
+        // STUB: throw new UnsupportedOperationException("Ray tracer (raytrace-bvh) step 1: the slab test: where the ray enters and leaves each axis' slab, and where those intervals and [tMin, tMax] overlap");
         double t0 = tMin, t1 = tMax;
         double near = (boxes[o] - ox) * invDx, far = (boxes[o + 3] - ox) * invDx;
         if (near > far) { double s = near; near = far; far = s; }
@@ -109,7 +112,7 @@ public final class Bvh implements Accelerator {
         far *= Bounds.FAR_WIDENING;
         if (near > t0) t0 = near;
         if (far < t1) t1 = far;
-        return t0 <= t1;
+        return t0 <= t1 ? t0 : Double.POSITIVE_INFINITY;
         // END SOLUTION
     }
 
@@ -157,40 +160,69 @@ public final class Bvh implements Accelerator {
     }
 
     /**
-     * Near child first: at an inner node, the child on the side the ray comes from along the split axis is
-     * visited first and the other pushed; every box is tested against (tMin, hit.t], so once a hit is found the
-     * boxes beyond it are skipped. Returns whether this traversal found a (closer) hit.
+     * Nearer child first: at an inner node both children's boxes are tested, the one the ray enters first is
+     * visited next and the other pushed with its entry distance; every box is tested against (tMin, hit.t], so
+     * once a hit is found the boxes beyond it are not entered, and a pushed child whose entry lies beyond the
+     * closest hit found since is dropped when it comes off the stack, without a second test (its entry is what a
+     * second test would compare). Returns whether this traversal found a (closer) hit.
      */
     private boolean traverseClosest(Ray ray, double tMin, Hit hit, boolean found, int reportAs, RayCounters counters,
             TraversalScratch traversal) {
         Vec3 origin = ray.origin(), dir = ray.direction();
         double ox = origin.x(), oy = origin.y(), oz = origin.z();
         double invDx = 1 / dir.x(), invDy = 1 / dir.y(), invDz = 1 / dir.z();
-        int negative = negativeAxes(invDx, invDy, invDz);
         int[] stack = traversal.nodeStack;
+        double[] entries = traversal.entryStack;
         BvhNodes nodes = this.nodes;
         float[] boxes = nodes.floats;
         int[] leafShape = this.leafShape, leafPrimitive = this.leafPrimitive;
-        long boxTests = 0, primitiveTests = 0;
+        long boxTests = 1, primitiveTests = 0;
         boolean foundHere = false;
+        // hit.t widened like a far distance: a box whose entry rounds to just above a hit's t is not skipped.
+        double limit = hit.t * Bounds.FAR_WIDENING;
+        if (slabEntry(boxes, 0, ox, oy, oz, invDx, invDy, invDz, tMin, limit) == Double.POSITIVE_INFINITY) {
+            counters.tests.box += boxTests;
+            return false;
+        }
         int sp = 0, node = 0;
-        while (true) {
-            boxTests++;
-            // hit.t widened like a far distance: a box whose entry rounds to just above a hit's t is not skipped.
-            if (slabTest(boxes, BvhNodes.boxOffset(node), ox, oy, oz, invDx, invDy, invDz, tMin, hit.t * Bounds.FAR_WIDENING)) {
-                if (!nodes.isLeaf(node)) {
-                    node = nearChild(nodes, node, negative, stack, sp++);
+        search : while (true) {
+            if (!nodes.isLeaf(node)) {
+                int first = node + 1, second = nodes.secondChild(node);
+                double e1 = slabEntry(boxes, BvhNodes.boxOffset(first), ox, oy, oz, invDx, invDy, invDz, tMin, limit);
+                double e2 = slabEntry(boxes, BvhNodes.boxOffset(second), ox, oy, oz, invDx, invDy, invDz, tMin, limit);
+                boxTests += 2;
+                if (e1 != Double.POSITIVE_INFINITY) {
+                    if (e2 != Double.POSITIVE_INFINITY) {
+                        if (e2 < e1) {
+                            entries[sp] = e1;
+                            stack[sp++] = first;
+                            node = second;
+                        } else {
+                            entries[sp] = e2;
+                            stack[sp++] = second;
+                            node = first;
+                        }
+                    } else node = first;
                     continue;
                 }
+                if (e2 != Double.POSITIVE_INFINITY) {
+                    node = second;
+                    continue;
+                }
+            } else {
                 for (int i = nodes.firstReference(node), end = i + nodes.referenceCount(node); i < end; i++) {
                     int s = leafShape[i], k = leafPrimitive[i];
                     if (k >= 0) primitiveTests++;
                     int reported = reportAs < 0 ? s : reportAs;
                     if (refs.closest(s, k, reported, ray, tMin, hit, found || foundHere, counters, traversal)) foundHere = true;
                 }
+                limit = hit.t * Bounds.FAR_WIDENING;
             }
-            if (sp == 0) break;
-            node = stack[--sp];
+            while (sp > 0) {
+                node = stack[--sp];
+                if (entries[sp] <= limit) continue search;
+            }
+            break;
         }
         counters.tests.box += boxTests;
         counters.tests.primitive += primitiveTests;
@@ -202,21 +234,40 @@ public final class Bvh implements Accelerator {
         Vec3 origin = ray.origin(), dir = ray.direction();
         double ox = origin.x(), oy = origin.y(), oz = origin.z();
         double invDx = 1 / dir.x(), invDy = 1 / dir.y(), invDz = 1 / dir.z();
-        int negative = negativeAxes(invDx, invDy, invDz);
         int[] stack = traversal.nodeStack;
         BvhNodes nodes = this.nodes;
         float[] boxes = nodes.floats;
-        long boxTests = 0, primitiveTests = 0;
-        double tLimit = tMax * Bounds.FAR_WIDENING; // widened as in traverseClosest
+        long boxTests = 1, primitiveTests = 0;
+        double limit = tMax * Bounds.FAR_WIDENING; // widened as in traverseClosest
         boolean hit = false;
+        if (slabEntry(boxes, 0, ox, oy, oz, invDx, invDy, invDz, tMin, limit) == Double.POSITIVE_INFINITY) {
+            counters.tests.box += boxTests;
+            return false;
+        }
         int sp = 0, node = 0;
         search : while (true) {
-            boxTests++;
-            if (slabTest(boxes, BvhNodes.boxOffset(node), ox, oy, oz, invDx, invDy, invDz, tMin, tLimit)) {
-                if (!nodes.isLeaf(node)) {
-                    node = nearChild(nodes, node, negative, stack, sp++);
+            if (!nodes.isLeaf(node)) {
+                int first = node + 1, second = nodes.secondChild(node);
+                double e1 = slabEntry(boxes, BvhNodes.boxOffset(first), ox, oy, oz, invDx, invDy, invDz, tMin, limit);
+                double e2 = slabEntry(boxes, BvhNodes.boxOffset(second), ox, oy, oz, invDx, invDy, invDz, tMin, limit);
+                boxTests += 2;
+                if (e1 != Double.POSITIVE_INFINITY) {
+                    if (e2 != Double.POSITIVE_INFINITY) {
+                        if (e2 < e1) {
+                            stack[sp++] = first;
+                            node = second;
+                        } else {
+                            stack[sp++] = second;
+                            node = first;
+                        }
+                    } else node = first;
                     continue;
                 }
+                if (e2 != Double.POSITIVE_INFINITY) {
+                    node = second;
+                    continue;
+                }
+            } else {
                 for (int i = nodes.firstReference(node), end = i + nodes.referenceCount(node); i < end; i++) {
                     int k = leafPrimitive[i];
                     if (k >= 0) primitiveTests++;
@@ -232,24 +283,5 @@ public final class Bvh implements Accelerator {
         counters.tests.box += boxTests;
         counters.tests.primitive += primitiveTests;
         return hit;
-    }
-
-    /** Bit a is set when the ray goes towards lower coordinates along axis a (1 / V_a < 0). */
-    private static int negativeAxes(double invDx, double invDy, double invDz) {
-        return (invDx < 0 ? 1 : 0) | (invDy < 0 ? 2 : 0) | (invDz < 0 ? 4 : 0);
-    }
-
-    /**
-     * The child of an inner node on the side the ray comes from along the split axis, visited next; the other one is
-     * pushed at {@code stack[sp]}. The second child holds the upper centres, so it is the near one for a ray going down.
-     */
-    private static int nearChild(BvhNodes nodes, int node, int negative, int[] stack, int sp) {
-        int second = nodes.secondChild(node);
-        if ((negative >> nodes.splitAxis(node) & 1) != 0) {
-            stack[sp] = node + 1;
-            return second;
-        }
-        stack[sp] = second;
-        return node + 1;
     }
 }

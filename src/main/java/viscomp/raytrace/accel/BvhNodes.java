@@ -24,7 +24,7 @@ final class BvhNodes {
 
     /**
      * The nodes' floats: node i's box is {@code floats[boxOffset(i)]} to {@code floats[boxOffset(i) + 5]}, as
-     * {@link Bvh#slabTest} reads it.
+     * {@link Bvh#slabEntry} reads it.
      */
     final float[] floats;
 

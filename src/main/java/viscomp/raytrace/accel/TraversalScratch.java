@@ -15,6 +15,8 @@ public final class TraversalScratch {
 
     /** The node stack. */
     final int[] nodeStack = new int[STACK_SIZE];
+    /** The BVH's entry distance of each postponed node on {@link #nodeStack}. */
+    final double[] entryStack = new double[STACK_SIZE];
     /** Two doubles per entry of {@link #nodeStack}: the kd-tree's (tmin, tmax) of each postponed cell. */
     final double[] rangeStack = new double[2 * STACK_SIZE];
     /** Nine doubles: the ray's origin, direction and 1 / direction by axis (the kd-tree's). */

@@ -182,7 +182,10 @@ public final class TriangleMesh implements Shape {
         Vec3 e1 = p1.minus(p0), e2 = p2.minus(p0);
         // The barycentric point is more accurate than P0 + tV far from the origin.
         Vec3 point = p0.times(b0).plus(p1.times(b1)).plus(p2.times(b2));
-        Vec3 geometric = e1.cross(e2).normalized();
+        Vec3 cross = e1.cross(e2);
+        double crossLength = cross.length();
+        // cross.normalized(), with its length kept for the error bound below
+        Vec3 geometric = crossLength > 0 ? new Vec3(cross.x() / crossLength, cross.y() / crossLength, cross.z() / crossLength) : cross;
         int i0 = vertexOfCorner[3 * k], i1 = vertexOfCorner[3 * k + 1], i2 = vertexOfCorner[3 * k + 2];
         double s = b1, t = b2;
         Vec3 dpds = e1, dpdt = e2;
@@ -209,7 +212,7 @@ public final class TriangleMesh implements Shape {
             // Moller-Trumbore's t = T.(E1 x E2) / det errs by about gamma_3 |T| |E1| |E2| / |E1 x E2| (|T| <= the longer
             // edge): a ray leaving a sliver must start that far off for the test not to find the triangle again.
             double l1 = e1.length(), l2 = e2.length();
-            out.error = Math.max(out.error, Rounding.gamma(8) * Math.max(l1, l2) * l1 * l2 / e1.cross(e2).length());
+            out.error = Math.max(out.error, Rounding.gamma(8) * Math.max(l1, l2) * l1 * l2 / crossLength);
         }
         if (normals != null) {
             Vec3 n = new Vec3(

@@ -29,7 +29,7 @@ class BvhTest {
     private static final float[] UNIT_BOX = {1, 1, 1, 2, 2, 2};
 
     private static boolean slab(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax) {
-        return Bvh.slabTest(UNIT_BOX, 0, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, tMin, tMax);
+        return Bvh.slabEntry(UNIT_BOX, 0, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, tMin, tMax) != Double.POSITIVE_INFINITY;
     }
 
     /** The BVH over {@code shapes} as {@link Bvh} builds it: its references, and the tree its builder makes of them. */
@@ -59,7 +59,7 @@ class BvhTest {
     }
 
     @Test
-    @Graded(lab = "raytrace-bvh", points = 2, hint = "Step 1: the slab test (Bvh.slabTest): the interval of t inside each pair of planes, and their overlap with [tMin, tMax]")
+    @Graded(lab = "raytrace-bvh", points = 2, hint = "Step 1: the slab test (Bvh.slabEntry): the interval of t inside each pair of planes, their overlap with [tMin, tMax], and where it begins")
     void theSlabTestKeepsRaysThatCrossTheBoxAndRejectsRaysThatPassIt() {
         double inf = Double.POSITIVE_INFINITY;
         expectSlab(true, "straight through along x", 0, 1.5, 1.5, 1, 0, 0, 0, inf);
@@ -74,6 +74,21 @@ class BvhTest {
         expectSlab(true, "tMin = 1.5 is inside the box", 0, 1.5, 1.5, 1, 0, 0, 1.5, inf);
         expectSlab(false, "parallel to the y and z planes (1 / V = infinity) but outside the z slab", 0, 1.5, 5, 1, 0, 0, 0, inf);
         expectSlab(true, "along -z from above the box (1 / V_x and 1 / V_y infinite)", 1.2, 1.7, 9, 0, 0, -1, 0, inf);
+        // Where the ray enters: the largest entry of the three slabs, or tMin when it starts inside.
+        expectEntry(1, "straight through along x: enters at x = 1", 0, 1.5, 1.5, 1, 0, 0, 0, inf);
+        expectEntry(1, "along -x from x = 3: enters at x = 2", 3, 1.5, 1.5, -1, 0, 0, 0, inf);
+        expectEntry(2, "from (0, -1, 1.5) along (1, 1, 0): the x slab from t = 1, the y slab from t = 2", 0, -1, 1.5, 1, 1, 0, 0, inf);
+        expectEntry(0, "starting inside the box: tMin", 1.5, 1.5, 1.5, -0.3, 0.8, 0.2, 0, inf);
+        expectEntry(1.5, "tMin = 1.5 is inside the box: tMin", 0, 1.5, 1.5, 1, 0, 0, 1.5, inf);
+        expectEntry(8, "along -z from z = 10: enters at z = 2", 1.2, 1.7, 10, 0, 0, -1, 0, inf);
+    }
+
+    private static void expectEntry(double expected, String ray, double ox, double oy, double oz, double dx, double dy, double dz,
+            double tMin, double tMax) {
+        double seen = Bvh.slabEntry(UNIT_BOX, 0, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, tMin, tMax);
+        assertEquals(expected, seen, 1e-12, String.format(Locale.ROOT,
+                "the box [1, 2] x [1, 2] x [1, 2] and the ray from (%s, %s, %s) along (%s, %s, %s), t in [%s, %s] (%s): the ray enters at",
+                ox, oy, oz, dx, dy, dz, tMin, tMax, ray));
     }
 
     @Test
