@@ -38,12 +38,6 @@ public final class SoakBenchmark implements Benchmark {
         return "repeated renders and snapshot init/dispose cycles: live heap and GL objects against the iteration (flat, or something leaks)";
     }
 
-    private static double liveHeapMiB() {
-        System.gc();
-        Runtime r = Runtime.getRuntime();
-        return (r.totalMemory() - r.freeMemory()) / (double) (1 << 20);
-    }
-
     @Override
     public BenchResult run(BenchContext context) {
         int renders = context.intParameter("renders", context.quick() ? 40 : 1000);
@@ -51,6 +45,7 @@ public final class SoakBenchmark implements Benchmark {
         Scene scene = SceneReader.read(Path.of(context.parameter("scene", "scenes/starter/06-glass.yaml")));
         Scene small = scene.withSettings(scene.settings().toBuilder().size(64, 48).build());
         List<double[]> renderCurve = new ArrayList<>(), snapshotCurve = new ArrayList<>();
+        Heaps renderHeaps = new Heaps(), snapshotHeaps = new Heaps();
         BenchResult.Builder result = BenchResult.builder(name(), "live heap and GL objects over repeated work", context)
                 .column("iteration", "iteration", 0).column("heap_mib", "live heap after a collection, MiB", 1)
                 .column("gl_objects", "GL objects alive (snapshots)", 0).column("newest_name", "newest GL name handed out", 0)
@@ -62,7 +57,7 @@ public final class SoakBenchmark implements Benchmark {
             Renderer.render(small, new RenderOptions(1, AcceleratorKind.BVH), null);
             blockMillis[(i - 1) % every] = (System.nanoTime() - start) / 1e6;
             if (i % every == 0 || i == 1) {
-                double heap = liveHeapMiB();
+                double heap = renderHeaps.sample(renderCurve.size());
                 renderCurve.add(new double[] {i, heap});
                 result.row(String.format(Locale.ROOT, "render %d", i), Timing.of(java.util.Arrays.copyOf(blockMillis, i == 1 ? 1 : every)),
                         i,
@@ -84,7 +79,7 @@ public final class SoakBenchmark implements Benchmark {
                     if (i % everySnapshot == 0 || i == 1) {
                         int objects = gl.call(g -> LiveObjects.count(g).total()) - base;
                         int newest = gl.call(LiveObjects::newestName);
-                        double heap = liveHeapMiB();
+                        double heap = snapshotHeaps.sample(snapshotCurve.size());
                         snapshotCurve.add(new double[] {i, heap, objects, newest});
                         result.row(String.format(Locale.ROOT, "snapshot %d", i),
                                 Timing.of(java.util.Arrays.copyOf(millis, i == 1 ? 1 : everySnapshot)), i, heap, objects, newest);
@@ -99,15 +94,48 @@ public final class SoakBenchmark implements Benchmark {
         }
         result.description(String.format(Locale.ROOT,
                 "%d renders of %s at 64 x 48 (one thread, BVH), then %d snapshot cycles (init, one frame, "
-                        + "read back, dispose) of a lab at 32 x 32 on one GL thread; every %d-th iteration the live heap after System.gc() and "
+                        + "read back, dispose) of a lab at 32 x 32 on one GL thread; every %d-th iteration the live heap (HotSpot's class histogram: the bytes of the objects still reachable, after a "
+                        + "collection) and "
                         + "the GL objects alive (glIs* over every name up to the newest the driver hands out, at least 1..%d, less those "
                         + "alive before the first cycle), and that newest name (Mesa does not reuse deleted names unless driconf's "
                         + "force_gl_names_reuse is set; JOGL's buffer tracker keeps an entry for every buffer name it saw deleted). millis: "
                         + "the median time of one render or cycle in the block before the sample.%s",
                 renders, scene.name(), snapshots, every, LiveObjects.NAME_LIMIT, glNote));
-        result.note(drift("renders", renderCurve) + "\n\n" + drift("snapshots", snapshotCurve));
+        result.note(drift("renders", renderCurve) + grown(renderHeaps) + "\n\n" + drift("snapshots", snapshotCurve) + grown(snapshotHeaps));
         result.chart("", r -> chart(renderCurve, snapshotCurve));
         return result.build();
+    }
+
+    /**
+     * The samples' live heaps, and two histograms to say what grew: the second sample's (after warm-up: the first is
+     * iteration 1), kept from then on, and the latest, let go before the next is taken. The kept one is itself on the
+     * heap; its own bytes (a second histogram taken right after it, less the first) are taken off every later sample,
+     * so every value counts the same objects as the second sample's.
+     */
+    static final class Heaps {
+        private LiveHeap.Histogram baseline, latest;
+        private long baselineOwnBytes;
+
+        /** The live heap in MiB at sample {@code index} (0 for the first). */
+        double sample(int index) {
+            latest = null;
+            LiveHeap.Histogram h = LiveHeap.now();
+            if (index == 1) {
+                baseline = h;
+                baselineOwnBytes = Math.max(0, LiveHeap.now().totalBytes() - h.totalBytes());
+                return h.mib();
+            }
+            if (index < 1) return h.mib();
+            latest = h;
+            return (h.totalBytes() - baselineOwnBytes) / (double) (1 << 20);
+        }
+    }
+
+    /** The classes that grew most from the second sample to the last. */
+    static String grown(Heaps heaps) {
+        if (heaps.baseline == null || heaps.latest == null || heaps.latest.byClass().isEmpty()) return "";
+        List<String> top = heaps.latest.grownSince(heaps.baseline, 5);
+        return top.isEmpty() ? "; no class grew" : "; grew most: " + String.join(", ", top);
     }
 
     /** The heap's change from the second sample (after warm-up) to the last, and the GL objects' range. */
