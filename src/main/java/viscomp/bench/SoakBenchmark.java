@@ -147,8 +147,9 @@ public final class SoakBenchmark implements Benchmark {
             double lo = curve.stream().mapToDouble(p -> p[2]).min().orElse(0), hi = curve.stream().mapToDouble(p -> p[2]).max().orElse(0);
             gl = String.format(Locale.ROOT, "; GL objects alive after a cycle: %.0f to %.0f", lo, hi);
             double names = curve.get(curve.size() - 1)[3] - curve.get(1)[3];
-            if (names > 0) gl += String.format(Locale.ROOT, "; %.0f new GL names meanwhile, %.1f bytes of heap per new name", names,
-                    (last - first) * (1 << 20) / names);
+            if (names > 0)
+                gl += String.format(Locale.ROOT, "; %.0f new GL names meanwhile, %.1f bytes of heap per new name", names,
+                        (last - first) * (1 << 20) / names);
         }
         return String.format(Locale.ROOT, "%s: live heap %.1f MiB after iteration %.0f, %.1f MiB after %.0f (%+.1f MiB)%s", what, first,
                 curve.get(1)[0], last, curve.get(curve.size() - 1)[0], last - first, gl);

@@ -93,7 +93,9 @@ public class KernelBenchmarks {
         double[] r = b.rays;
         for (int i = 0; i < BATCH; i++) {
             int o = 6 * i;
-            if (Bvh.slabEntry(b.boxes, 8 * i, r[o], r[o + 1], r[o + 2], r[o + 3], r[o + 4], r[o + 5], 0, Double.POSITIVE_INFINITY) < Double.POSITIVE_INFINITY) hits++;
+            if (Bvh.slabEntry(b.boxes, 8 * i, r[o], r[o + 1], r[o + 2], r[o + 3], r[o + 4], r[o + 5], 0,
+                    Double.POSITIVE_INFINITY) < Double.POSITIVE_INFINITY)
+                hits++;
         }
         return hits;
     }
