@@ -107,10 +107,11 @@ public final class SoakBenchmark implements Benchmark {
     }
 
     /**
-     * The samples' live heaps, and two histograms to say what grew: the second sample's (after warm-up: the first is
-     * iteration 1), kept from then on, and the latest, let go before the next is taken. The kept one is itself on the
-     * heap; its own bytes (a second histogram taken right after it, less the first) are taken off every later sample,
-     * so every value counts the same objects as the second sample's.
+     * The samples' live heaps, and two histograms to say what grew: one taken right after the second sample's (after
+     * warm-up: the first is iteration 1), kept from then on, and the latest, let go before the next is taken. The kept
+     * one is itself on the heap, as the second sample's histogram was when it was taken: its own bytes (the two
+     * histograms' difference) are taken off every later sample, and class by class the later ones are compared with
+     * it, so every figure counts the same objects as the second sample's.
      */
     static final class Heaps {
         private LiveHeap.Histogram baseline, latest;
@@ -121,8 +122,9 @@ public final class SoakBenchmark implements Benchmark {
             latest = null;
             LiveHeap.Histogram h = LiveHeap.now();
             if (index == 1) {
-                baseline = h;
-                baselineOwnBytes = Math.max(0, LiveHeap.now().totalBytes() - h.totalBytes());
+                // Kept: a second histogram, which counts the first one's objects, as later ones count its own.
+                baseline = LiveHeap.now();
+                baselineOwnBytes = Math.max(0, baseline.totalBytes() - h.totalBytes());
                 return h.mib();
             }
             if (index < 1) return h.mib();

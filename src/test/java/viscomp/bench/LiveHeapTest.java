@@ -24,6 +24,8 @@ class LiveHeapTest {
         assertEquals(before, unchanged, 0.25, "nothing kept between samples 1 and 2 (the baseline histogram is not counted)");
         assertEquals(2, after - before, 0.25, "2 MiB of long[] kept between samples 1 and 3");
         String grown = SoakBenchmark.grown(heaps);
-        assertTrue(grown.startsWith("; grew most: [J +"), grown);
+        // 16 arrays of 16,384 longs and their 16-byte headers, first; the bench's own histograms (maps of class names) not at all.
+        assertTrue(grown.startsWith("; grew most: [J +2,097,408 bytes (+16 instances)"), grown);
+        assertTrue(!grown.contains("HashMap"), grown);
     }
 }
