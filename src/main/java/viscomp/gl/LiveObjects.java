@@ -47,28 +47,28 @@ public final class LiveObjects {
      * increasing order (Mesa), every live object's name is below it.
      */
     public static int newestName(GL3 gl) {
-        int[] one = new int[1];
-        int newest = 0;
-        gl.glGenTextures(1, one, 0);
-        newest = Math.max(newest, one[0]);
-        gl.glDeleteTextures(1, one, 0);
-        gl.glGenBuffers(1, one, 0);
-        newest = Math.max(newest, one[0]);
-        gl.glDeleteBuffers(1, one, 0);
-        gl.glGenVertexArrays(1, one, 0);
-        newest = Math.max(newest, one[0]);
-        gl.glDeleteVertexArrays(1, one, 0);
-        gl.glGenFramebuffers(1, one, 0);
-        newest = Math.max(newest, one[0]);
-        gl.glDeleteFramebuffers(1, one, 0);
-        gl.glGenRenderbuffers(1, one, 0);
-        newest = Math.max(newest, one[0]);
-        gl.glDeleteRenderbuffers(1, one, 0);
+        int newest = Math.max(probe(gl::glGenTextures, gl::glDeleteTextures), probe(gl::glGenBuffers, gl::glDeleteBuffers));
+        newest = Math.max(newest, probe(gl::glGenVertexArrays, gl::glDeleteVertexArrays));
+        newest = Math.max(newest, probe(gl::glGenFramebuffers, gl::glDeleteFramebuffers));
+        newest = Math.max(newest, probe(gl::glGenRenderbuffers, gl::glDeleteRenderbuffers));
         int program = gl.glCreateProgram(), shader = gl.glCreateShader(GL3.GL_VERTEX_SHADER);
         newest = Math.max(newest, Math.max(program, shader));
         gl.glDeleteProgram(program);
         gl.glDeleteShader(shader);
         GlCheck.drain(gl);
         return newest;
+    }
+
+    /** {@code glGen*} and {@code glDelete*} of one kind: (count, names, offset). */
+    private interface NameCall {
+        void call(int count, int[] names, int offset);
+    }
+
+    /** The name {@code gen} hands out now, deleted again at once. */
+    private static int probe(NameCall gen, NameCall delete) {
+        int[] one = new int[1];
+        gen.call(1, one, 0);
+        delete.call(1, one, 0);
+        return one[0];
     }
 }

@@ -92,15 +92,7 @@ class GlHarnessTest {
     @Test
     void liveObjectCountSeesAnUndeletedTexture(GlThread gl) {
         // The leak test above would prove nothing if the count could not see a leak.
-        int[] counts = gl.call(g -> {
-            int before = LiveObjects.count(g).textures();
-            int[] id = new int[1];
-            g.glGenTextures(1, id, 0);
-            g.glBindTexture(GL3.GL_TEXTURE_2D, id[0]);
-            int during = LiveObjects.count(g).textures();
-            g.glDeleteTextures(1, id, 0);
-            return new int[] {before, during};
-        });
+        int[] counts = gl.call(GlHarnessTest::texturesCountedAroundOneLiveTexture);
         assertEquals(counts[0] + 1, counts[1]);
     }
 
@@ -112,17 +104,22 @@ class GlHarnessTest {
             int[] many = new int[LiveObjects.NAME_LIMIT + 100];
             g.glGenTextures(many.length, many, 0);
             g.glDeleteTextures(many.length, many, 0);
-            int before = LiveObjects.count(g).textures();
-            int[] id = new int[1];
-            g.glGenTextures(1, id, 0);
-            g.glBindTexture(GL3.GL_TEXTURE_2D, id[0]);
-            int during = LiveObjects.count(g).textures();
-            g.glDeleteTextures(1, id, 0);
-            return new int[] {before, during, id[0]};
+            return texturesCountedAroundOneLiveTexture(g);
         });
         org.junit.jupiter.api.Assumptions.assumeTrue(counts[2] > LiveObjects.NAME_LIMIT,
                 "this driver reused a deleted name (" + counts[2] + "): nothing beyond the first names to see");
         assertEquals(counts[0] + 1, counts[1], "texture " + counts[2] + " is alive");
+    }
+
+    /** The textures counted before and while one texture is alive (made and bound), and that texture's name. */
+    private static int[] texturesCountedAroundOneLiveTexture(GL3 g) {
+        int before = LiveObjects.count(g).textures();
+        int[] id = new int[1];
+        g.glGenTextures(1, id, 0);
+        g.glBindTexture(GL3.GL_TEXTURE_2D, id[0]);
+        int during = LiveObjects.count(g).textures();
+        g.glDeleteTextures(1, id, 0);
+        return new int[] {before, during, id[0]};
     }
 
     @Test
